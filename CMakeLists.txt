@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.25)
+project(otec-crl VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+
+option(OTEC_NATIVE "Compile for this machine's CPU (-march=native)" ON)
+option(OTEC_WERROR "Treat compiler warnings as errors" OFF)
+option(OTEC_TESTS "Build the Catch2 test suite" ON)
+option(OTEC_BENCHMARKS "Build the Google Benchmark targets" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(netCDF REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(yaml-cpp REQUIRED)
+
+add_library(otec_warnings INTERFACE)
+target_compile_options(otec_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${OTEC_WERROR}>:-Werror>)
+if(OTEC_NATIVE)
+  target_compile_options(otec_warnings INTERFACE -march=native)
+endif()
+
+file(GLOB_RECURSE OTEC_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/core/*.cpp)
+add_library(otec_core STATIC ${OTEC_CORE_SOURCES})
+target_include_directories(otec_core PUBLIC ${CMAKE_SOURCE_DIR})
+# Each run is single-threaded; runs are parallel. Eigen must not spawn threads of its own.
+target_compile_definitions(otec_core PUBLIC EIGEN_DONT_PARALLELIZE OTEC_VERSION="${PROJECT_VERSION}")
+target_link_libraries(otec_core PUBLIC Eigen3::Eigen netCDF::netcdf spdlog::spdlog yaml-cpp otec_warnings)
+
+file(GLOB OTEC_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/*.cpp)
+add_executable(otec-crl ${OTEC_APP_SOURCES})
+target_link_libraries(otec-crl PRIVATE otec_core CLI11::CLI11)
+
+if(OTEC_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(OTEC_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

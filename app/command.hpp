@@ -1,0 +1,25 @@
+#pragma once
+// Each command registers its subcommand and options on the CLI11 app and returns how to
+// run it once parsing has succeeded. `main` runs the one that was parsed.
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace otec::app {
+
+struct Command {
+  CLI::App* subcommand = nullptr;
+  std::function<int()> run;
+};
+
+// Options every command takes.
+struct CommonOptions {
+  std::vector<std::string> overrides;  // --set key.path=value
+};
+
+void add_set_option(CLI::App& sub, std::vector<std::string>& overrides);
+
+Command add_regimes_command(CLI::App& app);
+
+}  // namespace otec::app

@@ -1,0 +1,57 @@
+// otec-crl: continual reinforcement learning experiments for OTEC supervisory control.
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "app/command.hpp"
+#include "core/common/errors.hpp"
+
+namespace {
+
+void setup_logging(bool verbose, bool quiet) {
+  auto logger = spdlog::stderr_color_st("otec-crl");
+  logger->set_pattern("%^%l%$: %v");
+  spdlog::set_default_logger(logger);
+  spdlog::set_level(quiet ? spdlog::level::warn : verbose ? spdlog::level::debug : spdlog::level::info);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "otec-crl: continual reinforcement learning (PPO, PPO+EWC) of open-cycle OTEC supervisory control\n"
+      "across thermal regimes built from sea-surface-temperature NetCDF data.",
+      "otec-crl"};
+  app.set_version_flag("--version", std::string("otec-crl ") + OTEC_VERSION);
+  bool verbose = false, quiet = false;
+  app.add_flag("-v,--verbose", verbose, "debug logging");
+  app.add_flag("-q,--quiet", quiet, "warnings and errors only");
+  app.require_subcommand(1);
+  app.footer("Exit status: 0 success, 1 a run failed, 2 bad input (file, key or flag).");
+
+  std::vector<otec::app::Command> commands;
+  commands.push_back(otec::app::add_regimes_command(app));
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    std::cerr << "otec-crl: error: " << e.what() << " (see otec-crl --help)\n";
+    return 2;
+  }
+  setup_logging(verbose, quiet);
+  try {
+    for (auto& command : commands) {
+      if (command.subcommand->parsed()) return command.run();
+    }
+  } catch (const otec::InputError& e) {
+    std::cerr << "otec-crl: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "otec-crl: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 2;
+}

@@ -1,0 +1,22 @@
+#pragma once
+// Error types of otec-crl. `main` catches them once and maps them to exit codes:
+// InputError -> 2 (the user must fix a file, key or flag), anything else -> 1.
+#include <stdexcept>
+#include <string>
+
+namespace otec {
+
+// A problem with what the user gave us: a config file, a data file, a flag.
+// The message is one line and names the file, key or flag.
+class InputError : public std::runtime_error {
+public:
+  explicit InputError(const std::string& message) : std::runtime_error(message) {}
+};
+
+// A run that failed while computing (numerical failure, I/O failure on output).
+class RunError : public std::runtime_error {
+public:
+  explicit RunError(const std::string& message) : std::runtime_error(message) {}
+};
+
+}  // namespace otec

@@ -1,0 +1,19 @@
+#pragma once
+// A plain-text table for the terminal: columns padded to their widest cell.
+#include <string>
+#include <vector>
+
+namespace otec {
+
+class TextTable {
+public:
+  explicit TextTable(std::vector<std::string> header) : header_(std::move(header)) {}
+  void add_row(std::vector<std::string> row) { rows_.push_back(std::move(row)); }
+  std::string render() const;
+
+private:
+  std::vector<std::string> header_;
+  std::vector<std::vector<std::string>> rows_;
+};
+
+}  // namespace otec

@@ -1,0 +1,110 @@
+#include "core/experiment/config.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "core/common/errors.hpp"
+#include "core/common/format.hpp"
+#include "core/sst/cf_time.hpp"
+
+namespace otec {
+
+void describe(ConfigVisitor& v, Config& c) {
+  v.field({"name", &c.name, "experiment name; default output directory results/<name>"});
+  v.section("data", "SST input", [&c](ConfigVisitor& s) { describe(s, c.pipeline.data); });
+  v.section("features", "windows and state features", [&c](ConfigVisitor& s) { describe(s, c.pipeline.features); });
+  v.section("split", "train/eval split", [&c](ConfigVisitor& s) { describe(s, c.pipeline.split); });
+  v.section_list("regimes", "thermal regimes, trained in this order",
+                 make_section_list(c.pipeline.regimes, [](ConfigVisitor& s, RegimeConfig& r) { describe(s, r); }));
+}
+
+namespace {
+
+class Checker {
+public:
+  explicit Checker(const ConfigMarks& marks) : marks_(marks) {}
+  void require(bool ok, const std::string& path, const std::string& message) const {
+    if (!ok) throw InputError(marks_.where(path) + path + ": " + message);
+  }
+
+private:
+  const ConfigMarks& marks_;
+};
+
+void validate_window(const WindowConfig& w, const Checker& check) {
+  const std::pair<const char*, int> fields[] = {{"lat_cells", w.lat_cells},   {"lon_cells", w.lon_cells},
+                                                {"time_steps", w.time_steps}, {"lat_stride", w.lat_stride},
+                                                {"lon_stride", w.lon_stride}, {"time_stride", w.time_stride}};
+  for (const auto& [key, value] : fields) {
+    check.require(value > 0, std::string("features.window.") + key, "must be a positive integer, got " + std::to_string(value));
+  }
+}
+
+void validate_regime(const RegimeConfig& r, const std::string& path, const Checker& check) {
+  check.require(!r.name.empty(), path + ".name", "must not be empty");
+  const auto& lat = r.region.lat;
+  check.require(lat.size() == 2, path + ".region.lat", "expected [south, north]");
+  check.require(lat[0] >= -90 && lat[1] <= 90, path + ".region.lat", "latitudes must lie in -90..90");
+  check.require(lat[0] <= lat[1], path + ".region.lat",
+                "inverted range [" + format_double(lat[0]) + ", " + format_double(lat[1]) + "]: give [south, north]");
+  const auto& lon = r.region.lon;
+  check.require(lon.size() == 2, path + ".region.lon", "expected [west, east]");
+  check.require(lon[0] <= lon[1], path + ".region.lon",
+                "inverted range [" + format_double(lon[0]) + ", " + format_double(lon[1]) +
+                    "]: give [west, east]; to cross the dateline write e.g. [160, 200]");
+  check.require(lon[1] - lon[0] <= 360, path + ".region.lon", "spans more than 360 degrees");
+  check.require(!r.months.empty(), path + ".months", "must list at least one month");
+  for (int m : r.months) check.require(m >= 1 && m <= 12, path + ".months", "month " + std::to_string(m) + " is not in 1..12");
+  if (!r.time_range.empty()) {
+    check.require(r.time_range.size() == 2, path + ".time_range", "expected [first, last] dates");
+    CalendarDate first, last;
+    try {
+      first = parse_iso_date(r.time_range[0]);
+      last = parse_iso_date(r.time_range[1]);
+    } catch (const std::invalid_argument& e) {
+      check.require(false, path + ".time_range", e.what());
+    }
+    check.require(!(last < first), path + ".time_range", "the first date is after the last");
+  }
+  check.require(std::isfinite(r.reward.flow_penalty) && std::isfinite(r.reward.pressure_penalty), path + ".reward",
+                "penalties must be finite numbers");
+}
+
+}  // namespace
+
+void validate_config(const Config& c, const ConfigMarks& marks) {
+  const Checker check(marks);
+  check.require(!c.name.empty(), "name", "must not be empty");
+  check.require(c.name.find('/') == std::string::npos, "name", "must not contain '/'");
+  const FeatureConfig& f = c.pipeline.features;
+  validate_window(f.window, check);
+  check.require(f.min_valid_fraction >= 0 && f.min_valid_fraction <= 1, "features.min_valid_fraction",
+                "must lie in [0, 1], got " + format_double(f.min_valid_fraction));
+  check.require(f.delta_t_scale > 0, "features.delta_t_scale", "must be positive, got " + format_double(f.delta_t_scale));
+  const double tf = c.pipeline.split.train_fraction;
+  check.require(tf > 0 && tf <= 1, "split.train_fraction", "must lie in (0, 1], got " + format_double(tf));
+  check.require(!c.pipeline.regimes.empty(), "regimes", "must list at least one regime");
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < c.pipeline.regimes.size(); ++i) {
+    const RegimeConfig& r = c.pipeline.regimes[i];
+    const std::string path = "regimes[" + std::to_string(i) + "]";
+    validate_regime(r, path, check);
+    check.require(names.insert(r.name).second, path + ".name", "duplicate regime name '" + r.name + "'");
+  }
+}
+
+Config load_config(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+  Config config;
+  const DescribeRoot root = [&config](ConfigVisitor& v) { describe(v, config); };
+  const ConfigMarks marks = read_yaml_config(file, root);
+  for (const auto& assignment : overrides) apply_override(assignment, root);
+  validate_config(config, marks);
+  return config;
+}
+
+std::string resolved_config_yaml(Config config) {
+  return write_yaml_config([&config](ConfigVisitor& v) { describe(v, config); });
+}
+
+}  // namespace otec

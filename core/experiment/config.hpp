@@ -1,0 +1,29 @@
+#pragma once
+// The experiment file: every section of the YAML config in one struct, with its defaults.
+// Each section's keys and meanings live beside its struct (describe()); this file only
+// puts them together, loads and validates.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/common/yaml_config.hpp"
+#include "core/sst/regime.hpp"
+
+namespace otec {
+
+struct Config {
+  std::string name = "experiment";  // names the default output directory results/<name>
+  PipelineConfig pipeline{{}, {}, {}, default_regimes()};
+};
+
+void describe(ConfigVisitor& v, Config& c);
+
+// Reads `file`, applies `--set` overrides in order, validates. Throws InputError.
+Config load_config(const std::filesystem::path& file, const std::vector<std::string>& overrides = {});
+
+// Semantic checks (ranges, uniqueness); `marks` points errors at file:line:column.
+void validate_config(const Config& config, const ConfigMarks& marks);
+
+std::string resolved_config_yaml(Config config);
+
+}  // namespace otec

@@ -1,0 +1,56 @@
+#include "core/experiment/regime_report.hpp"
+
+#include "core/common/csv.hpp"
+#include "core/common/format.hpp"
+#include "core/common/text_table.hpp"
+
+namespace otec {
+
+std::string regimes_table(const std::vector<Regime>& regimes) {
+  TextTable table({"regime", "description", "train", "eval", "μSST °C", "σSST °C", "min °C", "max °C", "mean ΔT̂"});
+  for (const auto& r : regimes) {
+    table.add_row({r.config.name, r.config.description, std::to_string(r.train.size()), std::to_string(r.eval.size()),
+                   format_fixed(r.stats.mu_sst, 2), format_fixed(r.stats.sigma_sst, 2), format_fixed(r.stats.min_sst, 2),
+                   format_fixed(r.stats.max_sst, 2), format_fixed(r.stats.dt_hat_mean, 4)});
+  }
+  return table.render();
+}
+
+std::string regimes_csv(const std::vector<Regime>& regimes) {
+  CsvTable csv({"regime", "description", "n_train", "n_eval", "mu_sst", "sigma_sst", "min_sst", "max_sst", "dt_hat_mean"});
+  for (const auto& r : regimes) {
+    csv.add(CsvRow()
+                .add(r.config.name)
+                .add(r.config.description)
+                .add(r.train.size())
+                .add(r.eval.size())
+                .add(r.stats.mu_sst)
+                .add(r.stats.sigma_sst)
+                .add(r.stats.min_sst)
+                .add(r.stats.max_sst)
+                .add(r.stats.dt_hat_mean));
+  }
+  return csv.text();
+}
+
+std::string features_csv(const std::vector<Regime>& regimes) {
+  CsvTable csv({"regime", "split", "index", "time", "lat", "lon", "mean", "std", "min", "max", "z_mean", "z_std", "z_min",
+                "z_max", "dt_hat"});
+  for (const auto& r : regimes) {
+    const std::pair<const char*, const std::vector<Sample>*> splits[] = {{"train", &r.train}, {"eval", &r.eval}};
+    for (const auto& [split, samples] : splits) {
+      for (std::size_t i = 0; i < samples->size(); ++i) {
+        const Sample& s = (*samples)[i];
+        CsvRow row;
+        row.add(r.config.name).add(split).add(i).add(to_iso(s.time)).add(s.lat).add(s.lon);
+        for (double v : s.raw) row.add(v);
+        for (double v : r.standardization.apply(s.raw)) row.add(v);
+        row.add(s.dt_hat);
+        csv.add(row);
+      }
+    }
+  }
+  return csv.text();
+}
+
+}  // namespace otec

@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Installs the Debian packages otec-crl needs (only those missing), then configures and
+# builds into build/. Idempotent: takes seconds when everything is already there.
+#   BUILD_DIR=build  CMAKE_ARGS="..."  scripts/setup.sh
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(cmake g++ libeigen3-dev libnetcdf-dev libcli11-dev libspdlog-dev libyaml-cpp-dev catch2
+          libbenchmark-dev netcdf-bin ferret-datasets python3-matplotlib)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}"
+  sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${missing[@]}" >/dev/null
+fi
+
+build_dir=${BUILD_DIR:-build}
+# shellcheck disable=SC2086
+cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DOTEC_WERROR=ON ${CMAKE_ARGS:-} >/dev/null
+cmake --build "$build_dir" -j "$(nproc)"
