@@ -23,6 +23,10 @@ find_package(yaml-cpp REQUIRED)
 
 add_library(otec_warnings INTERFACE)
 target_compile_options(otec_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${OTEC_WERROR}>:-Werror>)
+# GCC 12 reports false -Wrestrict positives inside std::string at -O3 (GCC bug 105651).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(otec_warnings INTERFACE -Wno-restrict)
+endif()
 if(OTEC_NATIVE)
   target_compile_options(otec_warnings INTERFACE -march=native)
 endif()

@@ -51,7 +51,8 @@ int run_regimes(const RegimesOptions& options) {
 
 Command add_regimes_command(CLI::App& app) {
   auto options = std::make_shared<RegimesOptions>();
-  CLI::App* sub = app.add_subcommand("regimes", "Build the thermal regimes from the SST data and print the Table III analogue");
+  CLI::App* sub =
+      app.add_subcommand("regimes", "Build the thermal regimes from the SST data and print the Table III analogue");
   sub->add_option("config", options->config, "experiment YAML file (e.g. configs/paper.yaml)")->required();
   sub->add_option("--out", options->out, "write DIR/regimes.csv");
   sub->add_option("--features", options->features, "write every sample (raw and standardized features) as CSV");

@@ -17,9 +17,7 @@ void setup_logging(bool verbose, bool quiet) {
   spdlog::set_level(quiet ? spdlog::level::warn : verbose ? spdlog::level::debug : spdlog::level::info);
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   CLI::App app{
       "otec-crl: continual reinforcement learning (PPO, PPO+EWC) of open-cycle OTEC supervisory control\n"
       "across thermal regimes built from sea-surface-temperature NetCDF data.",
@@ -33,6 +31,7 @@ int main(int argc, char** argv) {
 
   std::vector<otec::app::Command> commands;
   commands.push_back(otec::app::add_regimes_command(app));
+  commands.push_back(otec::app::add_config_command(app));
 
   try {
     app.parse(argc, argv);
@@ -54,4 +53,18 @@ int main(int argc, char** argv) {
     return 1;
   }
   return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "otec-crl: error: " << e.what() << "\n";
+    return 1;
+  } catch (...) {
+    std::cerr << "otec-crl: error: unknown failure\n";
+    return 1;
+  }
 }

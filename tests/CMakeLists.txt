@@ -1,1 +1,14 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
 
+file(GLOB OTEC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(otec_tests ${OTEC_TEST_SOURCES})
+target_link_libraries(otec_tests PRIVATE otec_core Catch2::Catch2)
+target_compile_definitions(otec_tests PRIVATE OTEC_CRL_BIN="$<TARGET_FILE:otec-crl>"
+                                              OTEC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(otec_tests otec-crl)
+
+# The default set excludes tests tagged [long] (minutes of training); they are registered
+# under the ctest label `long`: ctest --test-dir build -L long
+catch_discover_tests(otec_tests TEST_SPEC "~[long]")
+catch_discover_tests(otec_tests TEST_SPEC "[long]" TEST_PREFIX "long:" PROPERTIES LABELS long)

@@ -8,7 +8,7 @@
 namespace otec {
 
 class AtomicFile {
-public:
+ public:
   explicit AtomicFile(std::filesystem::path target);
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
@@ -18,7 +18,7 @@ public:
   const std::filesystem::path& temporary_path() const { return temp_; }
   void commit();
 
-private:
+ private:
   std::filesystem::path target_;
   std::filesystem::path temp_;
   std::ofstream out_;

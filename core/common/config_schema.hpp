@@ -32,10 +32,11 @@ struct SectionListRef {
   std::function<void(std::size_t)> resize;
   std::function<void(class ConfigVisitor&, std::size_t)> visit;
   std::function<std::string(std::size_t)> name;
+  std::function<void(class ConfigVisitor&)> visit_default;  // a default-constructed element
 };
 
 class ConfigVisitor {
-public:
+ public:
   virtual ~ConfigVisitor() = default;
   virtual void field(const FieldSpec& spec) = 0;
   virtual void section(const char* key, const char* doc, const std::function<void(ConfigVisitor&)>& body) = 0;
@@ -52,6 +53,10 @@ SectionListRef make_section_list(std::vector<T>& items, Describe describe_item) 
   };
   ref.visit = [&items, describe_item](ConfigVisitor& v, std::size_t i) { describe_item(v, items[i]); };
   ref.name = [&items](std::size_t i) { return items[i].name; };
+  ref.visit_default = [describe_item](ConfigVisitor& v) {
+    T item{};
+    describe_item(v, item);
+  };
   return ref;
 }
 

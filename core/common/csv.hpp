@@ -6,27 +6,27 @@
 namespace otec {
 
 class CsvRow {
-public:
+ public:
   CsvRow& add(const std::string& text);  // quoted when needed
   CsvRow& add(const char* text) { return add(std::string(text)); }
-  CsvRow& add(double value);             // shortest round-trip form
+  CsvRow& add(double value);  // shortest round-trip form
   CsvRow& add(int value);
   CsvRow& add(std::size_t value);
   const std::string& text() const { return text_; }
 
-private:
+ private:
   void separate();
   std::string text_;
   bool empty_ = true;
 };
 
 class CsvTable {
-public:
+ public:
   explicit CsvTable(const std::vector<std::string>& columns);
   void add(const CsvRow& row);
   const std::string& text() const { return text_; }
 
-private:
+ private:
   std::string text_;
 };
 

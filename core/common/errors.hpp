@@ -9,13 +9,13 @@ namespace otec {
 // A problem with what the user gave us: a config file, a data file, a flag.
 // The message is one line and names the file, key or flag.
 class InputError : public std::runtime_error {
-public:
+ public:
   explicit InputError(const std::string& message) : std::runtime_error(message) {}
 };
 
 // A run that failed while computing (numerical failure, I/O failure on output).
 class RunError : public std::runtime_error {
-public:
+ public:
   explicit RunError(const std::string& message) : std::runtime_error(message) {}
 };
 

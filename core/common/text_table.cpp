@@ -10,7 +10,7 @@ std::size_t display_width(const std::string& s) {
   std::size_t width = 0;
   for (std::size_t i = 0; i < s.size(); ++i) {
     const auto c = static_cast<unsigned char>(s[i]);
-    if ((c & 0xC0) == 0x80) continue;  // continuation byte
+    if ((c & 0xC0) == 0x80) continue;     // continuation byte
     if (c == 0xCC && i + 1 < s.size()) {  // U+0300..U+033F combining marks take no column
       continue;
     }
@@ -25,7 +25,8 @@ std::string TextTable::render() const {
   std::vector<std::size_t> widths(header_.size(), 0);
   for (std::size_t c = 0; c < header_.size(); ++c) widths[c] = display_width(header_[c]);
   for (const auto& row : rows_) {
-    for (std::size_t c = 0; c < row.size() && c < widths.size(); ++c) widths[c] = std::max(widths[c], display_width(row[c]));
+    for (std::size_t c = 0; c < row.size() && c < widths.size(); ++c)
+      widths[c] = std::max(widths[c], display_width(row[c]));
   }
   auto line = [&widths](const std::vector<std::string>& cells) {
     std::string out;
@@ -38,6 +39,7 @@ std::string TextTable::render() const {
   };
   std::string out = line(header_);
   std::vector<std::string> rule;
+  rule.reserve(widths.size());
   for (std::size_t w : widths) rule.emplace_back(w, '-');
   out += line(rule);
   for (const auto& row : rows_) out += line(row);

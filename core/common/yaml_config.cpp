@@ -95,9 +95,9 @@ void assign(const FieldSpec& spec, const YAML::Node& node) {
 }
 
 class YamlReader final : public ConfigVisitor {
-public:
-  YamlReader(YAML::Node node, std::string path, ConfigMarks& marks)
-      : node_(std::move(node)), path_(std::move(path)), marks_(marks) {}
+ public:
+  YamlReader(const YAML::Node& node, std::string path, ConfigMarks& marks)
+      : node_(node), path_(std::move(path)), marks_(marks) {}
 
   void field(const FieldSpec& spec) override {
     seen_.emplace_back(spec.key);
@@ -158,7 +158,7 @@ public:
     }
   }
 
-private:
+ private:
   YAML::Node lookup(const char* key) const {
     if (!node_ || !node_.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
     const YAML::Node& const_node = node_;  // const access does not insert the key
@@ -202,7 +202,7 @@ std::string format_value(const FieldRef& ref) {
 }
 
 class YamlWriter final : public ConfigVisitor {
-public:
+ public:
   explicit YamlWriter(YAML::Emitter& out) : out_(out) {}
   void field(const FieldSpec& spec) override {
     out_ << YAML::Key << spec.key << YAML::Value;
@@ -238,13 +238,13 @@ public:
     out_ << YAML::EndSeq;
   }
 
-private:
+ private:
   YAML::Emitter& out_;
 };
 
 // Walks the schema along `path` and assigns `value` to the field it names.
 class OverrideVisitor final : public ConfigVisitor {
-public:
+ public:
   OverrideVisitor(const std::vector<std::string>& path, std::size_t depth, const YAML::Node& value,
                   const std::string& assignment)
       : path_(path), depth_(depth), value_(value), assignment_(assignment) {}
@@ -272,7 +272,8 @@ public:
   void section_list(const char* key, const char*, const SectionListRef& list) override {
     keys_.emplace_back(key);
     if (!matches(key)) return;
-    if (depth_ + 2 >= path_.size()) fail("name an element and a key, e.g. " + std::string(key) + ".T1.reward.flow_penalty");
+    if (depth_ + 2 >= path_.size())
+      fail("name an element and a key, e.g. " + std::string(key) + ".T1.reward.flow_penalty");
     const std::string& element = path_[depth_ + 1];
     std::vector<std::string> names;
     for (std::size_t i = 0; i < list.size(); ++i) {
@@ -292,7 +293,7 @@ public:
     fail("unknown key '" + path_[depth_] + "'; did you mean '" + closest_word(path_[depth_], keys_) + "'?");
   }
 
-private:
+ private:
   bool matches(const char* key) const { return depth_ < path_.size() && path_[depth_] == key; }
   [[noreturn]] void fail(const std::string& message) const {
     throw InputError("--set " + assignment_ + ": " + message);
@@ -306,10 +307,11 @@ private:
 };
 
 class KeyLister final : public ConfigVisitor {
-public:
+ public:
   KeyLister(std::vector<KeyDoc>& out, std::string prefix) : out_(out), prefix_(std::move(prefix)) {}
   void field(const FieldSpec& spec) override {
-    out_.push_back({join_path(prefix_, spec.key), spec.required ? "" : format_value(spec.ref), spec.doc, spec.required});
+    out_.push_back(
+        {join_path(prefix_, spec.key), spec.required ? "" : format_value(spec.ref), spec.doc, spec.required});
   }
   void section(const char* key, const char*, const std::function<void(ConfigVisitor&)>& body) override {
     KeyLister sub(out_, join_path(prefix_, key));
@@ -317,12 +319,11 @@ public:
   }
   void section_list(const char* key, const char* doc, const SectionListRef& list) override {
     out_.push_back({join_path(prefix_, key), "", doc, false});
-    if (list.size() == 0) return;
     KeyLister sub(out_, join_path(prefix_, key) + "[]");
-    list.visit(sub, 0);
+    list.visit_default(sub);
   }
 
-private:
+ private:
   std::vector<KeyDoc>& out_;
   std::string prefix_;
 };
@@ -368,7 +369,8 @@ ConfigMarks read_yaml_config(const std::filesystem::path& file, const DescribeRo
   marks.file = file.string();
   std::error_code ec;
   if (!std::filesystem::exists(file, ec)) throw InputError(file.string() + ": config file not found");
-  if (std::filesystem::is_directory(file, ec)) throw InputError(file.string() + ": is a directory, expected a YAML config file");
+  if (std::filesystem::is_directory(file, ec))
+    throw InputError(file.string() + ": is a directory, expected a YAML config file");
   YAML::Node root;
   try {
     root = YAML::LoadFile(file.string());

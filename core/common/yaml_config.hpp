@@ -16,7 +16,7 @@ using DescribeRoot = std::function<void(ConfigVisitor&)>;
 
 // Where each key was found, so that a later semantic check can point at file:line:column.
 class ConfigMarks {
-public:
+ public:
   std::string file;
   std::map<std::string, std::pair<int, int>> at;  // key path -> (line, column), 1-based
 

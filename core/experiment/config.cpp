@@ -15,20 +15,21 @@ void describe(ConfigVisitor& v, Config& c) {
   v.section("data", "SST input", [&c](ConfigVisitor& s) { describe(s, c.pipeline.data); });
   v.section("features", "windows and state features", [&c](ConfigVisitor& s) { describe(s, c.pipeline.features); });
   v.section("split", "train/eval split", [&c](ConfigVisitor& s) { describe(s, c.pipeline.split); });
-  v.section_list("regimes", "thermal regimes, trained in this order",
+  v.section_list("regimes",
+                 "thermal regimes, trained in this order (default: the four COADS regimes of configs/paper.yaml)",
                  make_section_list(c.pipeline.regimes, [](ConfigVisitor& s, RegimeConfig& r) { describe(s, r); }));
 }
 
 namespace {
 
 class Checker {
-public:
+ public:
   explicit Checker(const ConfigMarks& marks) : marks_(marks) {}
   void require(bool ok, const std::string& path, const std::string& message) const {
     if (!ok) throw InputError(marks_.where(path) + path + ": " + message);
   }
 
-private:
+ private:
   const ConfigMarks& marks_;
 };
 
@@ -37,7 +38,8 @@ void validate_window(const WindowConfig& w, const Checker& check) {
                                                 {"time_steps", w.time_steps}, {"lat_stride", w.lat_stride},
                                                 {"lon_stride", w.lon_stride}, {"time_stride", w.time_stride}};
   for (const auto& [key, value] : fields) {
-    check.require(value > 0, std::string("features.window.") + key, "must be a positive integer, got " + std::to_string(value));
+    check.require(value > 0, std::string("features.window.") + key,
+                  "must be a positive integer, got " + std::to_string(value));
   }
 }
 
@@ -55,7 +57,8 @@ void validate_regime(const RegimeConfig& r, const std::string& path, const Check
                     "]: give [west, east]; to cross the dateline write e.g. [160, 200]");
   check.require(lon[1] - lon[0] <= 360, path + ".region.lon", "spans more than 360 degrees");
   check.require(!r.months.empty(), path + ".months", "must list at least one month");
-  for (int m : r.months) check.require(m >= 1 && m <= 12, path + ".months", "month " + std::to_string(m) + " is not in 1..12");
+  for (int m : r.months)
+    check.require(m >= 1 && m <= 12, path + ".months", "month " + std::to_string(m) + " is not in 1..12");
   if (!r.time_range.empty()) {
     check.require(r.time_range.size() == 2, path + ".time_range", "expected [first, last] dates");
     CalendarDate first, last;
@@ -81,7 +84,8 @@ void validate_config(const Config& c, const ConfigMarks& marks) {
   validate_window(f.window, check);
   check.require(f.min_valid_fraction >= 0 && f.min_valid_fraction <= 1, "features.min_valid_fraction",
                 "must lie in [0, 1], got " + format_double(f.min_valid_fraction));
-  check.require(f.delta_t_scale > 0, "features.delta_t_scale", "must be positive, got " + format_double(f.delta_t_scale));
+  check.require(f.delta_t_scale > 0, "features.delta_t_scale",
+                "must be positive, got " + format_double(f.delta_t_scale));
   const double tf = c.pipeline.split.train_fraction;
   check.require(tf > 0 && tf <= 1, "split.train_fraction", "must lie in (0, 1], got " + format_double(tf));
   check.require(!c.pipeline.regimes.empty(), "regimes", "must list at least one regime");
@@ -105,6 +109,22 @@ Config load_config(const std::filesystem::path& file, const std::vector<std::str
 
 std::string resolved_config_yaml(Config config) {
   return write_yaml_config([&config](ConfigVisitor& v) { describe(v, config); });
+}
+
+}  // namespace otec
+
+namespace otec {
+
+std::string config_keys_markdown() {
+  Config defaults;
+  std::string out = "| key | default | meaning |\n|---|---|---|\n";
+  for (const auto& key : list_config_keys([&defaults](ConfigVisitor& v) { describe(v, defaults); })) {
+    const std::string value = key.required                ? "(required)"
+                              : key.default_value.empty() ? ""
+                                                          : "`" + key.default_value + "`";
+    out += "| `" + key.path + "` | " + value + " | " + key.doc + " |\n";
+  }
+  return out;
 }
 
 }  // namespace otec

@@ -26,4 +26,7 @@ void validate_config(const Config& config, const ConfigMarks& marks);
 
 std::string resolved_config_yaml(Config config);
 
+// Every key with its default and meaning, as a Markdown table (the README's reference).
+std::string config_keys_markdown();
+
 }  // namespace otec

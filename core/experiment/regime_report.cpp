@@ -10,14 +10,16 @@ std::string regimes_table(const std::vector<Regime>& regimes) {
   TextTable table({"regime", "description", "train", "eval", "μSST °C", "σSST °C", "min °C", "max °C", "mean ΔT̂"});
   for (const auto& r : regimes) {
     table.add_row({r.config.name, r.config.description, std::to_string(r.train.size()), std::to_string(r.eval.size()),
-                   format_fixed(r.stats.mu_sst, 2), format_fixed(r.stats.sigma_sst, 2), format_fixed(r.stats.min_sst, 2),
-                   format_fixed(r.stats.max_sst, 2), format_fixed(r.stats.dt_hat_mean, 4)});
+                   format_fixed(r.stats.mu_sst, 2), format_fixed(r.stats.sigma_sst, 2),
+                   format_fixed(r.stats.min_sst, 2), format_fixed(r.stats.max_sst, 2),
+                   format_fixed(r.stats.dt_hat_mean, 4)});
   }
   return table.render();
 }
 
 std::string regimes_csv(const std::vector<Regime>& regimes) {
-  CsvTable csv({"regime", "description", "n_train", "n_eval", "mu_sst", "sigma_sst", "min_sst", "max_sst", "dt_hat_mean"});
+  CsvTable csv(
+      {"regime", "description", "n_train", "n_eval", "mu_sst", "sigma_sst", "min_sst", "max_sst", "dt_hat_mean"});
   for (const auto& r : regimes) {
     csv.add(CsvRow()
                 .add(r.config.name)
@@ -34,8 +36,8 @@ std::string regimes_csv(const std::vector<Regime>& regimes) {
 }
 
 std::string features_csv(const std::vector<Regime>& regimes) {
-  CsvTable csv({"regime", "split", "index", "time", "lat", "lon", "mean", "std", "min", "max", "z_mean", "z_std", "z_min",
-                "z_max", "dt_hat"});
+  CsvTable csv({"regime", "split", "index", "time", "lat", "lon", "mean", "std", "min", "max", "z_mean", "z_std",
+                "z_min", "z_max", "dt_hat"});
   for (const auto& r : regimes) {
     const std::pair<const char*, const std::vector<Sample>*> splits[] = {{"train", &r.train}, {"eval", &r.eval}};
     for (const auto& [split, samples] : splits) {

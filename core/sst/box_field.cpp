@@ -42,8 +42,7 @@ AxisSelection select_longitudes(const std::vector<double>& lon, double west, dou
     if (offset > 360.0 - kCoordinateTolerance) offset = 0.0;
     if (offset <= width + kCoordinateTolerance) by_offset.emplace_back(offset, j);
   }
-  std::stable_sort(by_offset.begin(), by_offset.end(),
-                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::stable_sort(by_offset.begin(), by_offset.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   AxisSelection out;
   for (std::size_t k = 0; k < by_offset.size(); ++k) {
     // A file that repeats its cyclic column (0 and 360) would list one cell twice.

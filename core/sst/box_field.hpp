@@ -10,10 +10,10 @@
 namespace otec {
 
 struct BoxField {
-  std::vector<double> lat;           // ascending, degrees north
-  std::vector<double> lon;           // eastward, in the convention of the box's west edge
-  std::vector<CalendarDate> dates;   // one per selected time step
-  std::vector<float> values;         // [time][lat][lon], °C, NaN where masked
+  std::vector<double> lat;          // ascending, degrees north
+  std::vector<double> lon;          // eastward, in the convention of the box's west edge
+  std::vector<CalendarDate> dates;  // one per selected time step
+  std::vector<float> values;        // [time][lat][lon], °C, NaN where masked
 
   std::size_t n_lat() const { return lat.size(); }
   std::size_t n_lon() const { return lon.size(); }

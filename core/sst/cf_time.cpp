@@ -35,14 +35,16 @@ Calendar parse_calendar(const std::string& name) {
   if (c == "noleap" || c == "365_day") return Calendar::noleap;
   if (c == "all_leap" || c == "366_day") return Calendar::all_leap;
   if (c == "360_day") return Calendar::day360;
-  throw std::invalid_argument("calendar '" + name + "' is not supported (standard, gregorian, proleptic_gregorian, "
+  throw std::invalid_argument("calendar '" + name +
+                              "' is not supported (standard, gregorian, proleptic_gregorian, "
                               "noleap, 365_day, all_leap, 366_day, 360_day)");
 }
 
 long long to_day_number(Calendar calendar, const CalendarDate& d) {
   switch (calendar) {
     case Calendar::gregorian: {
-      const std::chrono::year_month_day ymd{std::chrono::year(d.year), std::chrono::month(static_cast<unsigned>(d.month)),
+      const std::chrono::year_month_day ymd{std::chrono::year(d.year),
+                                            std::chrono::month(static_cast<unsigned>(d.month)),
                                             std::chrono::day(static_cast<unsigned>(d.day))};
       if (!ymd.ok()) throw std::invalid_argument("invalid date " + to_iso(d));
       return std::chrono::sys_days(ymd).time_since_epoch().count();
@@ -50,14 +52,15 @@ long long to_day_number(Calendar calendar, const CalendarDate& d) {
     case Calendar::noleap:
     case Calendar::all_leap: {
       const auto& months = calendar == Calendar::noleap ? kNoLeapMonthDays : kAllLeapMonthDays;
-      if (d.day > months[static_cast<std::size_t>(d.month - 1)]) throw std::invalid_argument("invalid date " + to_iso(d));
+      if (d.day > months[static_cast<std::size_t>(d.month - 1)])
+        throw std::invalid_argument("invalid date " + to_iso(d));
       long long n = static_cast<long long>(d.year) * (calendar == Calendar::noleap ? 365 : 366);
       for (int m = 1; m < d.month; ++m) n += months[static_cast<std::size_t>(m - 1)];
       return n + d.day - 1;
     }
     case Calendar::day360:
       if (d.day > 30) throw std::invalid_argument("invalid date " + to_iso(d) + " in a 360_day calendar");
-      return static_cast<long long>(d.year) * 360 + (d.month - 1) * 30 + d.day - 1;
+      return static_cast<long long>(d.year) * 360 + static_cast<long long>(d.month - 1) * 30 + d.day - 1;
   }
   return 0;
 }
@@ -114,7 +117,8 @@ CfTimeAxis::CfTimeAxis(const std::string& units, const std::string& calendar) : 
   std::istringstream in(units);
   std::string unit, since;
   in >> unit >> since;
-  if (lower(since) != "since") throw std::invalid_argument("time units '" + units + "' are not of the form '<unit> since <date>'");
+  if (lower(since) != "since")
+    throw std::invalid_argument("time units '" + units + "' are not of the form '<unit> since <date>'");
   seconds_per_unit_ = seconds_per(unit);
   std::string rest;
   std::getline(in, rest);

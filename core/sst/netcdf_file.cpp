@@ -28,6 +28,7 @@ std::vector<std::string> NcFile::variable_names() const {
   int count = 0;
   check(nc_inq_nvars(ncid_, &count), "listing variables");
   std::vector<std::string> names;
+  names.reserve(static_cast<std::size_t>(count));
   for (int v = 0; v < count; ++v) names.push_back(variable_name(v));
   return names;
 }

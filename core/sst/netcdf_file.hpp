@@ -16,7 +16,7 @@ struct NcDimension {
 };
 
 class NcFile {
-public:
+ public:
   explicit NcFile(const std::string& path);
   ~NcFile();
   NcFile(const NcFile&) = delete;
@@ -44,7 +44,7 @@ public:
   // Throws InputError "<path>: <what>: <netCDF message>" when status is not NC_NOERR.
   void check(int status, const std::string& what) const;
 
-private:
+ private:
   std::string path_;
   int ncid_ = -1;
 };

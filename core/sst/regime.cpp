@@ -56,7 +56,8 @@ std::vector<Sample> window_samples(const BoxField& box, const FeatureConfig& fea
             }
           }
         }
-        if (valid.empty() || static_cast<double>(valid.size()) < features.min_valid_fraction * static_cast<double>(cells)) {
+        if (valid.empty() ||
+            static_cast<double>(valid.size()) < features.min_valid_fraction * static_cast<double>(cells)) {
           ++stats.windows_dropped;
           continue;
         }
@@ -117,8 +118,7 @@ Regime build_one_regime(const SstCatalog& catalog, const PipelineConfig& config,
   fill_cell_statistics(box, regime.stats);
   if (regime.stats.valid_cells == 0) throw InputError(who + "selects no valid SST cell (all land or missing)");
 
-  std::vector<Sample> samples =
-      window_samples(box, config.features, config.data.cold_water_temperature, regime.stats);
+  std::vector<Sample> samples = window_samples(box, config.features, config.data.cold_water_temperature, regime.stats);
   if (samples.empty()) {
     throw InputError(who + "no window has enough valid cells (region " + std::to_string(box.n_lat()) + "x" +
                      std::to_string(box.n_lon()) + " cells x " + std::to_string(box.dates.size()) +
@@ -135,7 +135,8 @@ Regime build_one_regime(const SstCatalog& catalog, const PipelineConfig& config,
     regime.train = samples;
     regime.eval = samples;
   } else {
-    const auto n_train = static_cast<std::size_t>(std::floor(config.split.train_fraction * static_cast<double>(samples.size())));
+    const auto n_train =
+        static_cast<std::size_t>(std::floor(config.split.train_fraction * static_cast<double>(samples.size())));
     regime.train.assign(samples.begin(), samples.begin() + static_cast<std::ptrdiff_t>(n_train));
     regime.eval.assign(samples.begin() + static_cast<std::ptrdiff_t>(n_train), samples.end());
   }

@@ -17,7 +17,7 @@ struct Sample {
   CalendarDate time;  // first time step of the window
   double lat = 0.0;   // window centre
   double lon = 0.0;
-  Features raw{};     // °C
+  Features raw{};       // °C
   double dt_hat = 0.0;  // (mean − T_cold) / delta_t_scale
 };
 
@@ -29,11 +29,11 @@ struct Standardization {
 };
 
 struct RegimeStats {
-  std::size_t valid_cells = 0;  // over the box and the selected times
+  std::size_t valid_cells = 0;                                         // over the box and the selected times
   double mu_sst = 0.0, sigma_sst = 0.0, min_sst = 0.0, max_sst = 0.0;  // over those cells, population σ
-  double dt_hat_mean = 0.0;     // over all samples
-  std::size_t windows = 0;      // windows considered
-  std::size_t windows_dropped = 0;  // below min_valid_fraction
+  double dt_hat_mean = 0.0;                                            // over all samples
+  std::size_t windows = 0;                                             // windows considered
+  std::size_t windows_dropped = 0;                                     // below min_valid_fraction
 };
 
 struct Regime {

@@ -24,13 +24,17 @@ void describe(ConfigVisitor& v, WindowConfig& c) {
 void describe(ConfigVisitor& v, FeatureConfig& c) {
   v.section("window", "sliding window", [&c](ConfigVisitor& s) { describe(s, c.window); });
   v.field({"min_valid_fraction", &c.min_valid_fraction, "drop windows with a smaller fraction of valid cells"});
-  v.field({"standardize", &c.standardize, "z-score fit: per_regime (train split of each) | global (T1's) | none",
-           false, {"per_regime", "global", "none"}});
+  v.field({"standardize",
+           &c.standardize,
+           "z-score fitted on: per_regime (each train split), global (first regime's) or none",
+           false,
+           {"per_regime", "global", "none"}});
   v.field({"delta_t_scale", &c.delta_t_scale, "°C; ΔT̂ = (μSST − T_cold) / delta_t_scale"});
 }
 
 void describe(ConfigVisitor& v, SplitConfig& c) {
-  v.field({"train_fraction", &c.train_fraction, "first fraction of each regime's samples that trains; 1 = eval on train"});
+  v.field(
+      {"train_fraction", &c.train_fraction, "first fraction of each regime's samples that trains; 1 = eval on train"});
 }
 
 void describe(ConfigVisitor& v, RegimeConfig& c) {

@@ -19,9 +19,9 @@ struct WindowConfig {
 
 struct FeatureConfig {
   WindowConfig window;
-  double min_valid_fraction = 0.5;       // drop windows with fewer valid (ocean) cells than this
+  double min_valid_fraction = 0.5;         // drop windows with fewer valid (ocean) cells than this
   std::string standardize = "per_regime";  // per_regime | global | none (paper §3.3: per_regime)
-  double delta_t_scale = 40.0;           // ΔT̂ = (μSST − T_cold) / delta_t_scale
+  double delta_t_scale = 40.0;             // ΔT̂ = (μSST − T_cold) / delta_t_scale
 };
 
 struct SplitConfig {

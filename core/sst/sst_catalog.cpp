@@ -16,7 +16,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string normalized(std::string text) {
+std::string normalized(const std::string& text) {
   std::string out;
   for (unsigned char c : text) {
     if (c != ' ' && c != '_' && c != '-') out += static_cast<char>(std::tolower(c));
@@ -44,8 +44,8 @@ Axis classify_coordinate(const NcFile& file, int varid) {
 double celsius_offset_for(const std::string& file, const std::string& variable, const std::string& units) {
   const std::string u = normalized(units);
   static const std::vector<std::string> kelvin = {"k", "kelvin", "degk", "degreek", "degreekelvin", "degreeskelvin"};
-  static const std::vector<std::string> celsius = {"c",        "degc",          "degreec",       "degreesc",
-                                                   "celsius",  "degreecelsius", "degreescelsius", "degcelsius"};
+  static const std::vector<std::string> celsius = {"c",       "degc",          "degreec",        "degreesc",
+                                                   "celsius", "degreecelsius", "degreescelsius", "degcelsius"};
   if (std::find(kelvin.begin(), kelvin.end(), u) != kelvin.end()) return -273.15;
   if (std::find(celsius.begin(), celsius.end(), u) != celsius.end()) return 0.0;
   if (u.empty()) {
@@ -69,8 +69,8 @@ int find_sst_variable(const NcFile& file, const std::string& requested) {
   }
   if (!requested.empty()) {
     if (auto id = file.find_variable(requested)) return *id;
-    throw InputError(file.path() + ": data.sst.variable: no variable '" + requested + "' (candidates: " +
-                     join(candidates, ", ") + ")");
+    throw InputError(file.path() + ": data.sst.variable: no variable '" + requested +
+                     "' (candidates: " + join(candidates, ", ") + ")");
   }
   for (const auto& name : candidates) {
     const int varid = *file.find_variable(name);
@@ -109,14 +109,22 @@ std::vector<CalendarDate> decode_times(const NcFile& file, int varid) {
 // netCDF's default fill for a type: cells never written hold it when no _FillValue is set.
 double default_fill_value(nc_type type) {
   switch (type) {
-    case NC_BYTE: return NC_FILL_BYTE;
-    case NC_SHORT: return NC_FILL_SHORT;
-    case NC_INT: return NC_FILL_INT;
-    case NC_FLOAT: return static_cast<double>(NC_FILL_FLOAT);
-    case NC_UBYTE: return NC_FILL_UBYTE;
-    case NC_USHORT: return NC_FILL_USHORT;
-    case NC_UINT: return NC_FILL_UINT;
-    default: return NC_FILL_DOUBLE;
+    case NC_BYTE:
+      return NC_FILL_BYTE;
+    case NC_SHORT:
+      return NC_FILL_SHORT;
+    case NC_INT:
+      return NC_FILL_INT;
+    case NC_FLOAT:
+      return static_cast<double>(NC_FILL_FLOAT);
+    case NC_UBYTE:
+      return NC_FILL_UBYTE;
+    case NC_USHORT:
+      return NC_FILL_USHORT;
+    case NC_UINT:
+      return NC_FILL_UINT;
+    default:
+      return NC_FILL_DOUBLE;
   }
 }
 
@@ -133,6 +141,7 @@ FileContents read_file_structure(const std::string& path, const std::string& req
   const int varid = find_sst_variable(file, requested_variable);
   layout.name = file.variable_name(varid);
   const auto dims = file.variable_dimensions(varid);
+  std::vector<NcDimension> unknown_dims;  // neither lat, lon nor time, and longer than 1
   for (std::size_t i = 0; i < dims.size(); ++i) {
     layout.dim_lengths.push_back(dims[i].length);
     const auto coord = coordinate_variable(file, dims[i]);
@@ -148,8 +157,7 @@ FileContents read_file_structure(const std::string& path, const std::string& req
       layout.time_dim = position;
       out.file.dates = decode_times(file, *coord);
     } else if (dims[i].length != 1) {
-      throw InputError(path + ": dimension '" + dims[i].name + "' of " + layout.name + " (length " +
-                       std::to_string(dims[i].length) + ") is not latitude, longitude or time");
+      unknown_dims.push_back(dims[i]);
     }
   }
   if (layout.lat_dim < 0) {
@@ -159,6 +167,10 @@ FileContents read_file_structure(const std::string& path, const std::string& req
   if (layout.lon_dim < 0) {
     throw InputError(path + ": no longitude coordinate for " + layout.name +
                      " (looked for units degrees_east, standard_name longitude, axis X)");
+  }
+  if (!unknown_dims.empty()) {
+    throw InputError(path + ": dimension '" + unknown_dims[0].name + "' of " + layout.name + " (length " +
+                     std::to_string(unknown_dims[0].length) + ") is not latitude, longitude or time");
   }
   if (layout.time_dim < 0) {
     // A single field per file (no time dimension): its date comes from a scalar time variable.
@@ -229,7 +241,8 @@ std::vector<std::string> expand_sst_files(const std::string& files) {
   } else if (fs::is_directory(files, ec)) {
     for (const auto& entry : fs::directory_iterator(files)) {
       const std::string ext = entry.path().extension().string();
-      if (entry.is_regular_file() && (ext == ".nc" || ext == ".cdf" || ext == ".nc4")) out.push_back(entry.path().string());
+      if (entry.is_regular_file() && (ext == ".nc" || ext == ".cdf" || ext == ".nc4"))
+        out.push_back(entry.path().string());
     }
     if (out.empty()) throw InputError("data.sst.files: directory '" + files + "' holds no *.nc or *.cdf file");
   } else if (fs::exists(files, ec)) {

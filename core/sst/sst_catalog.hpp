@@ -35,8 +35,8 @@ struct SstTimeStep {
 
 struct SstCatalog {
   std::vector<SstFile> files;
-  std::vector<double> lat;  // as stored (ascending or descending)
-  std::vector<double> lon;  // as stored (any convention, e.g. 21..379)
+  std::vector<double> lat;         // as stored (ascending or descending)
+  std::vector<double> lon;         // as stored (any convention, e.g. 21..379)
   std::vector<SstTimeStep> steps;  // ordered by date, then file name
 };
 

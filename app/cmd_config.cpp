@@ -1,0 +1,41 @@
+// `otec-crl config`: show the resolved config (every key, defaults included) or the key reference.
+#include <iostream>
+
+#include "app/command.hpp"
+#include "core/experiment/config.hpp"
+
+namespace otec::app {
+namespace {
+
+struct ConfigOptions {
+  std::string config;
+  bool keys = false;
+  std::vector<std::string> overrides;
+};
+
+int run_config(const ConfigOptions& options) {
+  if (options.keys) {
+    std::cout << config_keys_markdown();
+    return 0;
+  }
+  std::cout << resolved_config_yaml(load_config(options.config, options.overrides));
+  return 0;
+}
+
+}  // namespace
+
+Command add_config_command(CLI::App& app) {
+  auto options = std::make_shared<ConfigOptions>();
+  CLI::App* sub =
+      app.add_subcommand("config", "Print the resolved config (every key, defaults filled) or the key reference");
+  auto* config = sub->add_option("config", options->config, "experiment YAML file");
+  auto* keys = sub->add_flag("--keys", options->keys, "print every key with its default and meaning (Markdown)");
+  config->excludes(keys);
+  add_set_option(*sub, options->overrides);
+  sub->callback([config, keys] {
+    if (config->count() == 0 && keys->count() == 0) throw CLI::RequiredError("config or --keys");
+  });
+  return {sub, [options] { return run_config(*options); }};
+}
+
+}  // namespace otec::app
