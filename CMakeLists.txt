@@ -23,9 +23,10 @@ find_package(yaml-cpp REQUIRED)
 
 add_library(otec_warnings INTERFACE)
 target_compile_options(otec_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${OTEC_WERROR}>:-Werror>)
-# GCC 12 reports false -Wrestrict positives inside std::string at -O3 (GCC bug 105651).
+# GCC 12 reports false positives inside system headers at -O3: -Wrestrict in std::string
+# (GCC bug 105651) and -Wmaybe-uninitialized in the AVX-512 intrinsics Eigen uses (GCC bug 105593).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-  target_compile_options(otec_warnings INTERFACE -Wno-restrict)
+  target_compile_options(otec_warnings INTERFACE -Wno-restrict -Wno-maybe-uninitialized)
 endif()
 if(OTEC_NATIVE)
   target_compile_options(otec_warnings INTERFACE -march=native)
@@ -35,7 +36,10 @@ file(GLOB_RECURSE OTEC_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/core/*
 add_library(otec_core STATIC ${OTEC_CORE_SOURCES})
 target_include_directories(otec_core PUBLIC ${CMAKE_SOURCE_DIR})
 # Each run is single-threaded; runs are parallel. Eigen must not spawn threads of its own.
-target_compile_definitions(otec_core PUBLIC EIGEN_DONT_PARALLELIZE OTEC_VERSION="${PROJECT_VERSION}")
+# EIGEN_RUNTIME_NO_MALLOC lets a test forbid heap allocation inside the update loop; the
+# stack limit lets Eigen's GEMM keep its packing buffers (≤ 1 MiB) on the stack.
+target_compile_definitions(otec_core PUBLIC EIGEN_DONT_PARALLELIZE EIGEN_RUNTIME_NO_MALLOC
+                                            EIGEN_STACK_ALLOCATION_LIMIT=1048576 OTEC_VERSION="${PROJECT_VERSION}")
 target_link_libraries(otec_core PUBLIC Eigen3::Eigen netCDF::netcdf spdlog::spdlog yaml-cpp otec_warnings)
 
 file(GLOB OTEC_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/*.cpp)

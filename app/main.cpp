@@ -31,6 +31,7 @@ int run(int argc, char** argv) {
 
   std::vector<otec::app::Command> commands;
   commands.push_back(otec::app::add_regimes_command(app));
+  commands.push_back(otec::app::add_train_command(app));
   commands.push_back(otec::app::add_config_command(app));
 
   try {

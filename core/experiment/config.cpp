@@ -18,6 +18,10 @@ void describe(ConfigVisitor& v, Config& c) {
   v.section_list("regimes",
                  "thermal regimes, trained in this order (default: the four COADS regimes of configs/paper.yaml)",
                  make_section_list(c.pipeline.regimes, [](ConfigVisitor& s, RegimeConfig& r) { describe(s, r); }));
+  v.section("env", "OTEC environment", [&c](ConfigVisitor& s) { describe(s, c.env); });
+  v.section("network", "actor and critic MLPs", [&c](ConfigVisitor& s) { describe(s, c.network); });
+  v.section("ppo", "PPO hyperparameters", [&c](ConfigVisitor& s) { describe(s, c.ppo); });
+  v.section("experiment", "sequential protocol and runs", [&c](ConfigVisitor& s) { describe(s, c.experiment); });
 }
 
 namespace {
@@ -74,6 +78,32 @@ void validate_regime(const RegimeConfig& r, const std::string& path, const Check
                 "penalties must be finite numbers");
 }
 
+void validate_learning(const Config& c, const Checker& check) {
+  check.require(c.env.pumping_loss > 0, "env.pumping_loss",
+                "must be positive, got " + format_double(c.env.pumping_loss));
+  check.require(!c.network.hidden.empty(), "network.hidden", "must list at least one hidden layer width");
+  for (int w : c.network.hidden)
+    check.require(w > 0, "network.hidden", "widths must be positive, got " + std::to_string(w));
+  check.require(std::isfinite(c.network.log_std_init), "network.log_std_init", "must be a finite number");
+  const PpoConfig& p = c.ppo;
+  check.require(p.learning_rate > 0, "ppo.learning_rate", "must be positive");
+  check.require(p.n_steps > 1, "ppo.n_steps", "must be at least 2");
+  check.require(p.batch_size > 1, "ppo.batch_size", "must be at least 2 (advantages are normalized per minibatch)");
+  check.require(p.n_epochs > 0, "ppo.n_epochs", "must be positive");
+  check.require(p.gamma >= 0 && p.gamma <= 1, "ppo.gamma", "must lie in [0, 1]");
+  check.require(p.gae_lambda >= 0 && p.gae_lambda <= 1, "ppo.gae_lambda", "must lie in [0, 1]");
+  check.require(p.clip_range > 0, "ppo.clip_range", "must be positive");
+  check.require(p.vf_coef >= 0, "ppo.vf_coef", "must not be negative");
+  check.require(p.ent_coef >= 0, "ppo.ent_coef", "must not be negative");
+  check.require(p.max_grad_norm > 0, "ppo.max_grad_norm", "must be positive");
+  check.require(p.adam_eps > 0, "ppo.adam_eps", "must be positive");
+  const ExperimentConfig& e = c.experiment;
+  check.require(e.timesteps_per_task > 0, "experiment.timesteps_per_task", "must be positive");
+  check.require(!e.seeds.empty(), "experiment.seeds", "must list at least one seed");
+  for (int s : e.seeds)
+    check.require(s >= 0, "experiment.seeds", "seeds must not be negative, got " + std::to_string(s));
+}
+
 }  // namespace
 
 void validate_config(const Config& c, const ConfigMarks& marks) {
@@ -96,6 +126,7 @@ void validate_config(const Config& c, const ConfigMarks& marks) {
     validate_regime(r, path, check);
     check.require(names.insert(r.name).second, path + ".name", "duplicate regime name '" + r.name + "'");
   }
+  validate_learning(c, check);
 }
 
 Config load_config(const std::filesystem::path& file, const std::vector<std::string>& overrides) {

@@ -7,6 +7,9 @@
 #include <vector>
 
 #include "core/common/yaml_config.hpp"
+#include "core/env/env_config.hpp"
+#include "core/experiment/experiment_config.hpp"
+#include "core/rl/ppo_config.hpp"
 #include "core/sst/regime.hpp"
 
 namespace otec {
@@ -14,6 +17,10 @@ namespace otec {
 struct Config {
   std::string name = "experiment";  // names the default output directory results/<name>
   PipelineConfig pipeline{{}, {}, {}, default_regimes()};
+  EnvConfig env;
+  NetworkConfig network;
+  PpoConfig ppo;
+  ExperimentConfig experiment;
 };
 
 void describe(ConfigVisitor& v, Config& c);

@@ -1,0 +1,63 @@
+#pragma once
+// The gym-style OTEC environment over one regime split (paper §3.2, §4.2): an episode is one
+// pass over the split's samples; step t scores the action at sample t and observes sample
+// t+1; after the last sample the episode is truncated (a time limit, not a terminal state).
+#include <Eigen/Dense>
+#include <string>
+#include <vector>
+
+#include "core/env/env_config.hpp"
+#include "core/env/power_model.hpp"
+#include "core/sst/regime.hpp"
+
+namespace otec {
+
+enum class Split { train, eval };
+
+struct StepInfo {
+  double power = 0.0;
+  Controls controls;
+  double dt_hat = 0.0;
+};
+
+struct StepResult {
+  const float* observation = nullptr;  // kFeatureCount floats; the last sample's after truncation
+  double reward = 0.0;
+  bool terminated = false;  // never: the plant has no terminal state
+  bool truncated = false;   // end of the split's sequence
+  StepInfo info;
+};
+
+// One split of a regime in the form the agent sees: standardized observations as a
+// (features × samples) matrix and ΔT̂ per sample.
+struct RegimeSplit {
+  std::string regime;
+  RewardConfig reward;
+  Eigen::MatrixXf observations;  // kFeatureCount × length
+  std::vector<double> dt_hat;
+  Eigen::Index length() const { return observations.cols(); }
+};
+
+RegimeSplit make_split(const Regime& regime, Split split);
+
+class OtecEnv {
+ public:
+  OtecEnv(const RegimeSplit& split, const EnvConfig& config);
+  const float* reset();
+  StepResult step(const float* action);
+  Eigen::Index length() const { return split_.length(); }
+  Eigen::Index position() const { return t_; }
+
+ private:
+  const RegimeSplit& split_;
+  ActionMap map_;
+  double pumping_loss_;
+  Eigen::Index t_ = 0;
+};
+
+// Mean per-step reward of deterministic controls (Eq. 15) for actions (3 × length).
+double mean_reward(const RegimeSplit& split, const Eigen::Ref<const Eigen::MatrixXf>& actions, const EnvConfig& config);
+double mean_oracle_reward(const RegimeSplit& split, const EnvConfig& config);
+double mean_random_reward(const RegimeSplit& split, const EnvConfig& config);
+
+}  // namespace otec

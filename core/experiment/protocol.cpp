@@ -1,0 +1,67 @@
+#include "core/experiment/protocol.hpp"
+
+#include "core/common/errors.hpp"
+#include "core/common/format.hpp"
+
+namespace otec {
+
+std::size_t ExperimentData::index_of(const std::string& regime) const {
+  std::vector<std::string> names;
+  for (std::size_t k = 0; k < regimes.size(); ++k) {
+    if (regimes[k].config.name == regime) return k;
+    names.push_back(regimes[k].config.name);
+  }
+  throw InputError("no regime '" + regime + "' (have: " + join(names, ", ") + ")");
+}
+
+ExperimentData prepare_experiment(const Config& config) {
+  ExperimentData data;
+  data.regimes = build_regimes(config.pipeline);
+  for (const auto& regime : data.regimes) {
+    data.train.push_back(make_split(regime, Split::train));
+    data.eval.push_back(make_split(regime, Split::eval));
+    data.oracle_train.push_back(mean_oracle_reward(data.train.back(), config.env));
+    data.oracle_eval.push_back(mean_oracle_reward(data.eval.back(), config.env));
+    data.random_eval.push_back(mean_random_reward(data.eval.back(), config.env));
+  }
+  return data;
+}
+
+std::string RunSpec::label() const {
+  if (method == "ppo") return method + " seed " + std::to_string(seed);
+  return method + " λ=" + format_double(lambda) + " seed " + std::to_string(seed);
+}
+
+std::vector<double> evaluate_all(const PpoAgent& agent, const ExperimentData& data, const EnvConfig& env) {
+  std::vector<double> rewards;
+  rewards.reserve(data.eval.size());
+  for (const auto& split : data.eval)
+    rewards.push_back(mean_reward(split, agent.deterministic_actions(split.observations), env));
+  return rewards;
+}
+
+double normalized_score(double reward, double oracle, double random) {
+  const double span = oracle - random;
+  return span != 0.0 ? (reward - random) / span : 0.0;
+}
+
+RunResult run_protocol(const Config& config, const ExperimentData& data, const RunSpec& spec,
+                       const std::vector<std::size_t>& tasks, Regularizer* regularizer, const RunObserver& observer) {
+  RunResult result;
+  result.spec = spec;
+  result.tasks = tasks;
+  PpoAgent agent(static_cast<int>(kFeatureCount), config.network, config.ppo, static_cast<std::uint64_t>(spec.seed));
+  for (std::size_t j = 0; j < tasks.size(); ++j) {
+    OtecEnv env(data.train[tasks[j]], config.env);
+    long steps = 0;
+    agent.train_task(env, config.experiment.timesteps_per_task, regularizer, [&steps](long done) { steps = done; });
+    if (regularizer != nullptr) {
+      regularizer->end_task({agent.network(), agent.parameters(), agent.buffer().observations, agent.fisher_rng()});
+    }
+    result.rewards.push_back(evaluate_all(agent, data, config.env));
+    if (observer.task_done) observer.task_done(spec, j, steps, result.rewards.back());
+  }
+  return result;
+}
+
+}  // namespace otec

@@ -1,0 +1,56 @@
+#pragma once
+// The sequential protocol (paper §3.6, Eq. 8, Algorithm 1): one agent trained on tasks
+// T1 → … → Tn with parameters and Adam moments carried over, evaluated deterministically
+// on every regime's eval split after each task. Every run of every command goes through
+// run_protocol.
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/cl/regularizer.hpp"
+#include "core/env/otec_env.hpp"
+#include "core/experiment/config.hpp"
+#include "core/rl/ppo_agent.hpp"
+
+namespace otec {
+
+// The regimes as the agent sees them, built once and shared read-only by all runs.
+struct ExperimentData {
+  std::vector<Regime> regimes;
+  std::vector<RegimeSplit> train;
+  std::vector<RegimeSplit> eval;
+  std::vector<double> oracle_train, oracle_eval, random_eval;  // per regime, mean per step
+  std::size_t index_of(const std::string& regime) const;       // throws InputError if unknown
+};
+
+ExperimentData prepare_experiment(const Config& config);
+
+struct RunSpec {
+  std::string method = "ppo";
+  double lambda = 0.0;
+  int seed = 42;
+  std::string label() const;  // "ppo seed 42", "ppo_ewc λ=5000 seed 42"
+};
+
+struct RunObserver {
+  // After each task: the mean reward on every regime's eval split.
+  std::function<void(const RunSpec&, std::size_t task, long steps, const std::vector<double>& rewards)> task_done;
+};
+
+struct RunResult {
+  RunSpec spec;
+  std::vector<std::size_t> tasks;            // regime index of each task, in training order
+  std::vector<std::vector<double>> rewards;  // R[j][k]: after task j, on regime k (Eq. 15)
+};
+
+// Mean per-step reward of the deterministic policy on each regime's eval split.
+std::vector<double> evaluate_all(const PpoAgent& agent, const ExperimentData& data, const EnvConfig& env);
+
+// (R − R_random) / (R_oracle − R_random): 0 for random controls, 1 for the oracle.
+double normalized_score(double reward, double oracle, double random);
+
+RunResult run_protocol(const Config& config, const ExperimentData& data, const RunSpec& spec,
+                       const std::vector<std::size_t>& tasks, Regularizer* regularizer, const RunObserver& observer);
+
+}  // namespace otec

@@ -1,0 +1,167 @@
+#include "core/nn/mlp.hpp"
+
+#include <algorithm>
+
+#include "core/common/errors.hpp"
+
+namespace otec {
+
+Activation parse_activation(const std::string& name) {
+  if (name == "relu") return Activation::relu;
+  if (name == "tanh") return Activation::tanh;
+  throw InputError("network.activation: '" + name + "' is not relu or tanh");
+}
+
+MlpShape::MlpShape(int inputs, const std::vector<int>& hidden, int outputs, Activation activation)
+    : activation_(activation) {
+  Eigen::Index in = inputs;
+  std::vector<int> widths = hidden;
+  widths.push_back(outputs);
+  for (int width : widths) {
+    DenseLayer layer;
+    layer.in = in;
+    layer.out = width;
+    layer.weight_offset = parameter_count_;
+    layer.bias_offset = parameter_count_ + layer.in * layer.out;
+    parameter_count_ = layer.bias_offset + layer.out;
+    layers_.push_back(layer);
+    in = width;
+  }
+}
+
+Eigen::Index MlpShape::widest() const {
+  Eigen::Index w = 0;
+  for (const auto& l : layers_) w = std::max({w, l.in, l.out});
+  return w;
+}
+
+template <typename Scalar>
+MlpWorkspace<Scalar>::MlpWorkspace(const MlpShape& shape, Eigen::Index max_batch) {
+  for (const auto& layer : shape.layers()) {
+    activations.emplace_back(Matrix::Zero(layer.out, max_batch));
+    deltas.emplace_back(Matrix::Zero(layer.out, max_batch));
+  }
+}
+
+namespace {
+
+template <typename Scalar>
+using ConstMap = Eigen::Map<const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>>;
+template <typename Scalar>
+using Map = Eigen::Map<Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>>;
+template <typename Scalar>
+using ConstVectorMap = Eigen::Map<const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>>;
+template <typename Scalar>
+using VectorMap = Eigen::Map<Eigen::Matrix<Scalar, Eigen::Dynamic, 1>>;
+
+}  // namespace
+
+template <typename Scalar>
+auto Mlp<Scalar>::forward(const Scalar* params, const ConstMatrixRef& input, MlpWorkspace<Scalar>& ws) const
+    -> decltype(ws.activations.back().leftCols(0)) {
+  const Eigen::Index batch = input.cols();
+  ws.batch = batch;
+  const auto& layers = shape_.layers();
+  for (std::size_t l = 0; l < layers.size(); ++l) {
+    const DenseLayer& layer = layers[l];
+    const ConstMap<Scalar> w(params + layer.weight_offset, layer.out, layer.in);
+    const ConstVectorMap<Scalar> b(params + layer.bias_offset, layer.out);
+    auto z = ws.activations[l].leftCols(batch);
+    if (l == 0) {
+      z.noalias() = w * input;
+    } else {
+      z.noalias() = w * ws.activations[l - 1].leftCols(batch);
+    }
+    z.colwise() += b;
+    if (l + 1 < layers.size()) {
+      if (shape_.activation() == Activation::relu) {
+        z = z.cwiseMax(Scalar(0));
+      } else {
+        z = z.array().tanh();
+      }
+    }
+  }
+  return ws.activations.back().leftCols(batch);
+}
+
+template <typename Scalar>
+template <bool Squared>
+void Mlp<Scalar>::backpropagate(const Scalar* params, const ConstMatrixRef& input, const ConstMatrixRef& d_output,
+                                MlpWorkspace<Scalar>& ws, Scalar* out) const {
+  const Eigen::Index batch = ws.batch;
+  const auto& layers = shape_.layers();
+  ws.deltas.back().leftCols(batch) = d_output;
+  for (std::size_t l = layers.size(); l-- > 0;) {
+    const DenseLayer& layer = layers[l];
+    auto delta = ws.deltas[l].leftCols(batch);
+    Map<Scalar> gw(out + layer.weight_offset, layer.out, layer.in);
+    VectorMap<Scalar> gb(out + layer.bias_offset, layer.out);
+    const auto below = [&]() -> Eigen::Ref<const Matrix> {
+      if (l == 0) return input;
+      return ws.activations[l - 1].leftCols(batch);
+    };
+    if constexpr (Squared) {
+      gw.noalias() += delta.cwiseAbs2() * below().cwiseAbs2().transpose();
+      gb += delta.cwiseAbs2().rowwise().sum();
+    } else {
+      gw.noalias() += delta * below().transpose();
+      gb += delta.rowwise().sum();
+    }
+    if (l == 0) break;
+    const ConstMap<Scalar> w(params + layer.weight_offset, layer.out, layer.in);
+    auto previous = ws.deltas[l - 1].leftCols(batch);
+    previous.noalias() = w.transpose() * delta;
+    const auto a = ws.activations[l - 1].leftCols(batch);
+    if (shape_.activation() == Activation::relu) {
+      previous = (a.array() > Scalar(0)).select(previous, Scalar(0));
+    } else {
+      previous.array() *= Scalar(1) - a.array().square();
+    }
+  }
+}
+
+template <typename Scalar>
+void Mlp<Scalar>::backward(const Scalar* params, const ConstMatrixRef& input, const ConstMatrixRef& d_output,
+                           MlpWorkspace<Scalar>& ws, Scalar* grads) const {
+  backpropagate<false>(params, input, d_output, ws, grads);
+}
+
+template <typename Scalar>
+void Mlp<Scalar>::backward_squared(const Scalar* params, const ConstMatrixRef& input, const ConstMatrixRef& d_output,
+                                   MlpWorkspace<Scalar>& ws, Scalar* squared_grads) const {
+  backpropagate<true>(params, input, d_output, ws, squared_grads);
+}
+
+template <typename Scalar>
+void Mlp<Scalar>::init_orthogonal(Scalar* params, const std::vector<double>& gains, Rng& rng) const {
+  const auto& layers = shape_.layers();
+  for (std::size_t l = 0; l < layers.size(); ++l) {
+    const DenseLayer& layer = layers[l];
+    const Eigen::Index rows = layer.out, cols = layer.in;
+    const bool transpose = rows < cols;
+    const Eigen::Index tall = std::max(rows, cols), wide = std::min(rows, cols);
+    Eigen::MatrixXd gaussian(tall, wide);
+    // Row-major fill of the (rows × cols) matrix torch draws, then transposed when wide.
+    Eigen::MatrixXd drawn(rows, cols);
+    for (Eigen::Index r = 0; r < rows; ++r) {
+      for (Eigen::Index c = 0; c < cols; ++c) drawn(r, c) = rng.normal();
+    }
+    gaussian = transpose ? Eigen::MatrixXd(drawn.transpose()) : drawn;
+    const Eigen::HouseholderQR<Eigen::MatrixXd> qr(gaussian);
+    Eigen::MatrixXd q = qr.householderQ() * Eigen::MatrixXd::Identity(tall, wide);
+    const Eigen::MatrixXd r = qr.matrixQR().topRows(wide).template triangularView<Eigen::Upper>();
+    for (Eigen::Index k = 0; k < wide; ++k) {
+      if (r(k, k) < 0) q.col(k) *= -1.0;  // makes the factorization unique, as torch does
+    }
+    const Eigen::MatrixXd weight = (transpose ? Eigen::MatrixXd(q.transpose()) : q) * gains.at(l);
+    Map<Scalar>(params + layer.weight_offset, rows, cols) = weight.cast<Scalar>();
+    VectorMap<Scalar>(params + layer.bias_offset, layer.out).setZero();
+  }
+}
+
+template struct MlpWorkspace<float>;
+template struct MlpWorkspace<double>;
+template class Mlp<float>;
+template class Mlp<double>;
+
+}  // namespace otec

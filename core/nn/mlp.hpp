@@ -1,0 +1,87 @@
+#pragma once
+// A multilayer perceptron over one flat parameter vector: each layer's weight (out × in,
+// column-major) and bias are Eigen::Map views into it, so parameters, gradients, Adam
+// moments and EWC's Fisher/anchors are all plain vectors of the same length.
+// Batches are matrices of features × samples; forward and backward are GEMMs.
+#include <Eigen/Dense>
+#include <string>
+#include <vector>
+
+#include "core/common/rng.hpp"
+
+namespace otec {
+
+enum class Activation { relu, tanh };
+Activation parse_activation(const std::string& name);
+
+struct DenseLayer {
+  Eigen::Index in = 0, out = 0;
+  Eigen::Index weight_offset = 0, bias_offset = 0;
+};
+
+// The architecture: sizes and where each layer lives in the flat vector.
+class MlpShape {
+ public:
+  MlpShape(int inputs, const std::vector<int>& hidden, int outputs, Activation activation);
+  const std::vector<DenseLayer>& layers() const { return layers_; }
+  Eigen::Index parameter_count() const { return parameter_count_; }
+  Eigen::Index inputs() const { return layers_.front().in; }
+  Eigen::Index outputs() const { return layers_.back().out; }
+  Activation activation() const { return activation_; }
+  Eigen::Index widest() const;
+
+ private:
+  std::vector<DenseLayer> layers_;
+  Eigen::Index parameter_count_ = 0;
+  Activation activation_;
+};
+
+// Activations kept from forward for backward; allocated once for up to `max_batch` samples.
+template <typename Scalar>
+struct MlpWorkspace {
+  using Matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+  MlpWorkspace(const MlpShape& shape, Eigen::Index max_batch);
+  std::vector<Matrix> activations;  // per layer: out × max_batch (last = network output)
+  std::vector<Matrix> deltas;       // per layer: out × max_batch
+  Eigen::Index batch = 0;           // samples in the last forward
+};
+
+template <typename Scalar>
+class Mlp {
+ public:
+  using Matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+  using Vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
+  using ConstMatrixRef = Eigen::Ref<const Matrix>;
+
+  explicit Mlp(MlpShape shape) : shape_(std::move(shape)) {}
+  const MlpShape& shape() const { return shape_; }
+
+  // Output (outputs × batch) is a block of ws.activations.back().
+  auto forward(const Scalar* params, const ConstMatrixRef& input, MlpWorkspace<Scalar>& ws) const
+      -> decltype(ws.activations.back().leftCols(0));
+
+  // Adds d(loss)/d(params) to `grads`, given d(loss)/d(output) for the last forward's batch.
+  void backward(const Scalar* params, const ConstMatrixRef& input, const ConstMatrixRef& d_output,
+                MlpWorkspace<Scalar>& ws, Scalar* grads) const;
+
+  // Adds Σ over samples of the squared per-sample gradient (the diagonal empirical Fisher
+  // of EWC) to `squared_grads`: for a dense layer (Δ∘Δ)(A∘A)ᵀ, one extra GEMM.
+  void backward_squared(const Scalar* params, const ConstMatrixRef& input, const ConstMatrixRef& d_output,
+                        MlpWorkspace<Scalar>& ws, Scalar* squared_grads) const;
+
+  // Orthogonal weights (as torch.nn.init.orthogonal_) scaled by gains[layer]; zero biases.
+  void init_orthogonal(Scalar* params, const std::vector<double>& gains, Rng& rng) const;
+
+ private:
+  template <bool Squared>
+  void backpropagate(const Scalar* params, const ConstMatrixRef& input, const ConstMatrixRef& d_output,
+                     MlpWorkspace<Scalar>& ws, Scalar* out) const;
+  MlpShape shape_;
+};
+
+extern template struct MlpWorkspace<float>;
+extern template struct MlpWorkspace<double>;
+extern template class Mlp<float>;
+extern template class Mlp<double>;
+
+}  // namespace otec

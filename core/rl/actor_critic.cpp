@@ -1,0 +1,28 @@
+#include "core/rl/actor_critic.hpp"
+
+#include <cmath>
+
+namespace otec {
+
+template <typename Scalar>
+ActorCritic<Scalar>::ActorCritic(int observation_size, const NetworkConfig& config)
+    : actor_(MlpShape(observation_size, config.hidden, kActionSize, parse_activation(config.activation))),
+      critic_(MlpShape(observation_size, config.hidden, 1, parse_activation(config.activation))),
+      critic_offset_(actor_.shape().parameter_count() + kActionSize) {}
+
+template <typename Scalar>
+void ActorCritic<Scalar>::initialize(Scalar* params, double log_std_init, Rng& rng) const {
+  const std::size_t hidden_layers = actor_.shape().layers().size() - 1;
+  std::vector<double> actor_gains(hidden_layers, std::sqrt(2.0));
+  std::vector<double> critic_gains = actor_gains;
+  actor_gains.push_back(0.01);
+  critic_gains.push_back(1.0);
+  actor_.init_orthogonal(params, actor_gains, rng);
+  for (int d = 0; d < kActionSize; ++d) params[log_std_offset() + d] = static_cast<Scalar>(log_std_init);
+  critic_.init_orthogonal(params + critic_offset_, critic_gains, rng);
+}
+
+template class ActorCritic<float>;
+template class ActorCritic<double>;
+
+}  // namespace otec

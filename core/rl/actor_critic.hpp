@@ -1,0 +1,39 @@
+#pragma once
+// Separate actor and critic MLPs and the Gaussian's state-independent log σ, all in one
+// flat parameter vector: [actor | log_std | critic]. One Adam updates all of it (as SB3).
+#include <Eigen/Dense>
+
+#include "core/nn/mlp.hpp"
+#include "core/rl/ppo_config.hpp"
+
+namespace otec {
+
+constexpr int kActionSize = 3;  // [f, p, τ] (paper Eq. 3)
+
+template <typename Scalar>
+class ActorCritic {
+ public:
+  ActorCritic(int observation_size, const NetworkConfig& config);
+
+  const Mlp<Scalar>& actor() const { return actor_; }
+  const Mlp<Scalar>& critic() const { return critic_; }
+  Eigen::Index parameter_count() const { return critic_offset_ + critic_.shape().parameter_count(); }
+  Eigen::Index actor_count() const { return actor_.shape().parameter_count(); }  // mean net only
+  Eigen::Index log_std_offset() const { return actor_count(); }
+  Eigen::Index critic_offset() const { return critic_offset_; }
+  // The policy's parameters: the mean net and log σ (what EWC regularizes by default).
+  Eigen::Index policy_count() const { return critic_offset_; }
+
+  // SB3's init: orthogonal, gain √2 on hidden layers, 0.01 on the mean head, 1 on the value head.
+  void initialize(Scalar* params, double log_std_init, Rng& rng) const;
+
+ private:
+  Mlp<Scalar> actor_;
+  Mlp<Scalar> critic_;
+  Eigen::Index critic_offset_;
+};
+
+extern template class ActorCritic<float>;
+extern template class ActorCritic<double>;
+
+}  // namespace otec

@@ -1,0 +1,126 @@
+#include "core/rl/ppo_agent.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/rl/gaussian.hpp"
+
+namespace otec {
+
+PpoAgent::PpoAgent(int observation_size, const NetworkConfig& network, const PpoConfig& ppo, std::uint64_t seed)
+    : config_(ppo),
+      network_(observation_size, network),
+      params_(Eigen::VectorXf::Zero(network_.parameter_count())),
+      grads_(Eigen::VectorXf::Zero(network_.parameter_count())),
+      adam_({ppo.learning_rate, 0.9, 0.999, ppo.adam_eps}, network_.parameter_count()),
+      action_rng_(seed, kActionStream),
+      minibatch_rng_(seed, kMinibatchStream),
+      fisher_rng_(seed, kFisherStream),
+      buffer_(observation_size, kActionSize, ppo.n_steps),
+      loss_(network_, ppo.batch_size),
+      step_actor_ws_(network_.actor().shape(), 1),
+      step_critic_ws_(network_.critic().shape(), 1),
+      step_obs_(Eigen::MatrixXf::Zero(observation_size, 1)),
+      mb_obs_(Eigen::MatrixXf::Zero(observation_size, ppo.batch_size)),
+      mb_actions_(Eigen::MatrixXf::Zero(kActionSize, ppo.batch_size)),
+      mb_log_probs_(Eigen::VectorXf::Zero(ppo.batch_size)),
+      mb_advantages_(Eigen::VectorXf::Zero(ppo.batch_size)),
+      mb_returns_(Eigen::VectorXf::Zero(ppo.batch_size)),
+      order_(static_cast<std::size_t>(ppo.n_steps)) {
+  Rng init_rng(seed, kInitStream);
+  network_.initialize(params_.data(), network.log_std_init, init_rng);
+}
+
+void PpoAgent::start_task(OtecEnv& env) {
+  last_obs_ = env.reset();
+  last_episode_start_ = true;
+}
+
+float PpoAgent::value_of(const float* observation) {
+  step_obs_.col(0) = Eigen::Map<const Eigen::VectorXf>(observation, step_obs_.rows());
+  return network_.critic().forward(params_.data() + network_.critic_offset(), step_obs_, step_critic_ws_)(0, 0);
+}
+
+void PpoAgent::collect_rollout(OtecEnv& env) {
+  const auto gamma = static_cast<float>(config_.gamma);
+  const float* log_std = params_.data() + network_.log_std_offset();
+  for (Eigen::Index step = 0; step < buffer_.size(); ++step) {
+    step_obs_.col(0) = Eigen::Map<const Eigen::VectorXf>(last_obs_, step_obs_.rows());
+    buffer_.observations.col(step) = step_obs_.col(0);
+    const auto mean = network_.actor().forward(params_.data(), step_obs_, step_actor_ws_);
+    const float value =
+        network_.critic().forward(params_.data() + network_.critic_offset(), step_obs_, step_critic_ws_)(0, 0);
+    float action[kActionSize];
+    for (int d = 0; d < kActionSize; ++d) {
+      action[d] = mean(d, 0) + std::exp(log_std[d]) * static_cast<float>(action_rng_.normal());
+      buffer_.actions(d, step) = action[d];
+    }
+    buffer_.log_probs[step] = gaussian_log_prob(action, mean.col(0).data(), log_std, kActionSize);
+    buffer_.values[step] = value;
+    buffer_.episode_starts[step] = last_episode_start_ ? 1.0f : 0.0f;
+
+    const StepResult result = env.step(action);  // the env clips
+    float reward = static_cast<float>(result.reward);
+    const bool done = result.terminated || result.truncated;
+    if (result.truncated) {
+      // A time limit is not a terminal state: bootstrap from V(s_T), as SB3 does.
+      reward += gamma * value_of(result.observation);
+    }
+    buffer_.rewards[step] = reward;
+    last_obs_ = done ? env.reset() : result.observation;
+    last_episode_start_ = done;
+  }
+  compute_gae(buffer_, value_of(last_obs_), last_episode_start_, config_.gamma, config_.gae_lambda);
+}
+
+UpdateStats PpoAgent::update(const Regularizer* regularizer) {
+  const PpoCoefficients coefficients{config_.clip_range, config_.vf_coef, config_.ent_coef, true};
+  const auto n = static_cast<std::size_t>(buffer_.size());
+  const auto batch = static_cast<std::size_t>(config_.batch_size);
+  const auto max_norm = static_cast<float>(config_.max_grad_norm);
+  UpdateStats stats;
+  for (int epoch = 0; epoch < config_.n_epochs; ++epoch) {
+    minibatch_rng_.permutation(order_);
+    for (std::size_t start = 0; start < n; start += batch) {
+      const std::size_t size = std::min(batch, n - start);
+      for (std::size_t k = 0; k < size; ++k) {
+        const auto src = static_cast<Eigen::Index>(order_[start + k]);
+        const auto dst = static_cast<Eigen::Index>(k);
+        mb_obs_.col(dst) = buffer_.observations.col(src);
+        mb_actions_.col(dst) = buffer_.actions.col(src);
+        mb_log_probs_[dst] = buffer_.log_probs[src];
+        mb_advantages_[dst] = buffer_.advantages[src];
+        mb_returns_[dst] = buffer_.returns[src];
+      }
+      const auto b = static_cast<Eigen::Index>(size);
+      const PpoMinibatch<float> minibatch{mb_obs_.leftCols(b), mb_actions_.leftCols(b), mb_log_probs_.head(b),
+                                          mb_advantages_.head(b), mb_returns_.head(b)};
+      grads_.setZero();
+      stats.last = loss_.evaluate(params_.data(), minibatch, coefficients, grads_.data());
+      if (regularizer != nullptr) regularizer->add_gradient(params_, grads_);
+      stats.grad_norm = clip_grad_norm(grads_, max_norm);
+      adam_.step(params_, grads_);
+      ++stats.minibatches;
+    }
+  }
+  return stats;
+}
+
+void PpoAgent::train_task(OtecEnv& env, long timesteps, const Regularizer* regularizer,
+                          const std::function<void(long)>& after_rollout) {
+  start_task(env);
+  long done = 0;
+  while (done < timesteps) {
+    collect_rollout(env);
+    done += buffer_.size();
+    update(regularizer);
+    if (after_rollout) after_rollout(done);
+  }
+}
+
+Eigen::MatrixXf PpoAgent::deterministic_actions(const Eigen::Ref<const Eigen::MatrixXf>& observations) const {
+  MlpWorkspace<float> ws(network_.actor().shape(), observations.cols());
+  return network_.actor().forward(params_.data(), observations, ws);
+}
+
+}  // namespace otec

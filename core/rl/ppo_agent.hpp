@@ -1,0 +1,75 @@
+#pragma once
+// PPO as Stable-Baselines3 1.7 runs it (DESIGN §4): rollouts of n_steps with the unclipped
+// action stored and the truncation bootstrap r += γ·V(s_T), GAE, then n_epochs of shuffled
+// minibatches: loss, regularizer gradient, global-norm clip, Adam. One agent is one run:
+// single-threaded and bit-reproducible from its seed.
+#include <Eigen/Dense>
+#include <cstdint>
+#include <functional>
+
+#include "core/cl/regularizer.hpp"
+#include "core/common/rng.hpp"
+#include "core/env/otec_env.hpp"
+#include "core/nn/adam.hpp"
+#include "core/rl/actor_critic.hpp"
+#include "core/rl/ppo_loss.hpp"
+#include "core/rl/rollout_buffer.hpp"
+
+namespace otec {
+
+// Independent random streams of one seed, so that adding a use never shifts another.
+enum RngStream : std::uint64_t { kInitStream = 0, kActionStream = 1, kMinibatchStream = 2, kFisherStream = 3 };
+
+struct UpdateStats {
+  PpoLossTerms last;     // terms of the last minibatch
+  double grad_norm = 0;  // before clipping, last minibatch
+  int minibatches = 0;
+};
+
+class PpoAgent {
+ public:
+  PpoAgent(int observation_size, const NetworkConfig& network, const PpoConfig& ppo, std::uint64_t seed);
+
+  const ActorCritic<float>& network() const { return network_; }
+  Eigen::VectorXf& parameters() { return params_; }
+  const Eigen::VectorXf& parameters() const { return params_; }
+  Adam& optimizer() { return adam_; }
+  const RolloutBuffer& buffer() const { return buffer_; }
+  Rng& fisher_rng() { return fisher_rng_; }
+  const PpoConfig& config() const { return config_; }
+
+  // Resets the env (SB3 resets at every learn(): a task switch).
+  void start_task(OtecEnv& env);
+  void collect_rollout(OtecEnv& env);
+  UpdateStats update(const Regularizer* regularizer);
+
+  // Trains until at least `timesteps` env steps, in whole rollouts; calls `after_rollout`
+  // with the steps done so far after each update.
+  void train_task(OtecEnv& env, long timesteps, const Regularizer* regularizer,
+                  const std::function<void(long)>& after_rollout);
+
+  // Mean actions (act × n) for observations (obs × n): the deterministic policy.
+  Eigen::MatrixXf deterministic_actions(const Eigen::Ref<const Eigen::MatrixXf>& observations) const;
+
+ private:
+  float value_of(const float* observation);
+
+  PpoConfig config_;
+  ActorCritic<float> network_;
+  Eigen::VectorXf params_;
+  Eigen::VectorXf grads_;
+  Adam adam_;
+  Rng action_rng_, minibatch_rng_, fisher_rng_;
+  RolloutBuffer buffer_;
+  PpoLoss<float> loss_;
+  MlpWorkspace<float> step_actor_ws_, step_critic_ws_;  // batch of one, for rollouts
+  Eigen::MatrixXf step_obs_;
+  // Minibatch gathered from the buffer.
+  Eigen::MatrixXf mb_obs_, mb_actions_;
+  Eigen::VectorXf mb_log_probs_, mb_advantages_, mb_returns_;
+  std::vector<std::size_t> order_;
+  const float* last_obs_ = nullptr;
+  bool last_episode_start_ = true;
+};
+
+}  // namespace otec

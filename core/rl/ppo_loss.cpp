@@ -1,0 +1,81 @@
+#include "core/rl/ppo_loss.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/rl/gaussian.hpp"
+
+namespace otec {
+
+template <typename Scalar>
+PpoLoss<Scalar>::PpoLoss(const ActorCritic<Scalar>& network, Eigen::Index max_batch)
+    : network_(network),
+      actor_ws_(network.actor().shape(), max_batch),
+      critic_ws_(network.critic().shape(), max_batch),
+      d_mean_(Matrix::Zero(kActionSize, max_batch)),
+      d_value_(Matrix::Zero(1, max_batch)) {}
+
+template <typename Scalar>
+PpoLossTerms PpoLoss<Scalar>::evaluate(const Scalar* params, const PpoMinibatch<Scalar>& batch,
+                                       const PpoCoefficients& c, Scalar* gradient) {
+  const Eigen::Index n = batch.observations.cols();
+  const auto scale = Scalar(1) / static_cast<Scalar>(n);
+  const Scalar* log_std = params + network_.log_std_offset();
+  const auto mean = network_.actor().forward(params, batch.observations, actor_ws_);
+  const auto value = network_.critic().forward(params + network_.critic_offset(), batch.observations, critic_ws_);
+
+  // Minibatch advantage normalization with torch's unbiased std.
+  Scalar adv_mean = 0, adv_std = 1;
+  if (c.normalize_advantage && n > 1) {
+    adv_mean = batch.advantages.mean();
+    adv_std = std::sqrt((batch.advantages.array() - adv_mean).square().sum() / static_cast<Scalar>(n - 1));
+  }
+  const auto eps = static_cast<Scalar>(c.clip_range);
+  PpoLossTerms terms;
+  Scalar d_log_std[kActionSize] = {};
+  Scalar clipped = 0;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const Scalar* a = batch.actions.col(i).data();
+    const Scalar* mu = mean.col(i).data();
+    const Scalar lp = gaussian_log_prob(a, mu, log_std, kActionSize);
+    const Scalar ratio = std::exp(lp - batch.old_log_probs[i]);
+    const Scalar adv = c.normalize_advantage && n > 1 ? (batch.advantages[i] - adv_mean) / (adv_std + Scalar(1e-8))
+                                                      : batch.advantages[i];
+    const Scalar unclipped = ratio * adv;
+    const Scalar clipped_ratio = std::clamp(ratio, Scalar(1) - eps, Scalar(1) + eps);
+    const Scalar surrogate = clipped_ratio * adv;
+    terms.policy_loss -= static_cast<double>(std::min(unclipped, surrogate) * scale);
+    if (std::abs(ratio - Scalar(1)) > eps) clipped += 1;
+    // d(−min)/d log π: the unclipped branch carries r·Â; the clipped one is constant in θ.
+    const Scalar g = unclipped <= surrogate ? -adv * ratio * scale : Scalar(0);
+    const Scalar err = value(0, i) - batch.returns[i];
+    terms.value_loss += static_cast<double>(err * err * scale);
+    if (gradient != nullptr) {
+      Scalar dmu[kActionSize], dls[kActionSize];
+      gaussian_log_prob_gradient(a, mu, log_std, kActionSize, dmu, dls);
+      for (int d = 0; d < kActionSize; ++d) {
+        d_mean_(d, i) = g * dmu[d];
+        d_log_std[d] += g * dls[d];
+      }
+      d_value_(0, i) = static_cast<Scalar>(c.vf_coef) * Scalar(2) * err * scale;
+    }
+  }
+  // The entropy of a state-independent Gaussian is the same for every sample.
+  terms.entropy_loss = -static_cast<double>(gaussian_entropy(log_std, kActionSize));
+  terms.total = terms.policy_loss + c.ent_coef * terms.entropy_loss + c.vf_coef * terms.value_loss;
+  terms.clip_fraction = static_cast<double>(clipped * scale);
+  if (gradient != nullptr) {
+    network_.actor().backward(params, batch.observations, d_mean_.leftCols(n), actor_ws_, gradient);
+    for (int d = 0; d < kActionSize; ++d) {
+      gradient[network_.log_std_offset() + d] += d_log_std[d] - static_cast<Scalar>(c.ent_coef);
+    }
+    network_.critic().backward(params + network_.critic_offset(), batch.observations, d_value_.leftCols(n), critic_ws_,
+                               gradient + network_.critic_offset());
+  }
+  return terms;
+}
+
+template class PpoLoss<float>;
+template class PpoLoss<double>;
+
+}  // namespace otec

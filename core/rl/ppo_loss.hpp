@@ -1,0 +1,60 @@
+#pragma once
+// The PPO loss of one minibatch and its gradient, written out by hand:
+//   L = −mean(min(r·Â, clip(r, 1−ε, 1+ε)·Â)) + ent_coef·(−mean H) + vf_coef·mean((R − V)²)
+// with r = exp(log π(a|s) − log π_old(a|s)) (Eq. 9–10) and Â normalized within the
+// minibatch (unbiased std + 1e-8), as SB3 1.7 PPO.train() computes it.
+#include <Eigen/Dense>
+
+#include "core/rl/actor_critic.hpp"
+
+namespace otec {
+
+template <typename Scalar>
+struct PpoMinibatch {
+  using Matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+  using Vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
+  Eigen::Ref<const Matrix> observations;  // obs × B
+  Eigen::Ref<const Matrix> actions;       // act × B, unclipped
+  Eigen::Ref<const Vector> old_log_probs;
+  Eigen::Ref<const Vector> advantages;  // raw GAE advantages; normalized here
+  Eigen::Ref<const Vector> returns;
+};
+
+struct PpoCoefficients {
+  double clip_range = 0.2;
+  double vf_coef = 0.5;
+  double ent_coef = 0.0;
+  bool normalize_advantage = true;
+};
+
+struct PpoLossTerms {
+  double policy_loss = 0.0;
+  double value_loss = 0.0;
+  double entropy_loss = 0.0;
+  double total = 0.0;
+  double clip_fraction = 0.0;
+};
+
+template <typename Scalar>
+class PpoLoss {
+ public:
+  using Matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+  using Vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
+
+  PpoLoss(const ActorCritic<Scalar>& network, Eigen::Index max_batch);
+
+  // Loss of the minibatch; adds its gradient to `gradient` (the full flat vector) if not null.
+  PpoLossTerms evaluate(const Scalar* params, const PpoMinibatch<Scalar>& batch, const PpoCoefficients& c,
+                        Scalar* gradient);
+
+ private:
+  const ActorCritic<Scalar>& network_;
+  MlpWorkspace<Scalar> actor_ws_, critic_ws_;
+  Matrix d_mean_;   // act × max_batch
+  Matrix d_value_;  // 1 × max_batch
+};
+
+extern template class PpoLoss<float>;
+extern template class PpoLoss<double>;
+
+}  // namespace otec
