@@ -1,0 +1,86 @@
+// PPO speed with the paper's defaults (2 × 256 ReLU, n_steps 256, 10 epochs, batch 64) on
+// the real T1 regime, one thread. Reports env steps per second and achieved GFLOP/s.
+#include <benchmark/benchmark.h>
+
+#include "core/experiment/protocol.hpp"
+
+namespace {
+
+using namespace otec;
+
+const Config& paper_config() {
+  static const Config config = load_config(std::string(OTEC_SOURCE_DIR) + "/configs/paper.yaml");
+  return config;
+}
+
+const ExperimentData& paper_data() {
+  static const ExperimentData data = prepare_experiment(paper_config());
+  return data;
+}
+
+// FLOPs of one sample through an MLP: forward 2·Σ in·out; backward twice that (weights and inputs).
+double mlp_flops(const MlpShape& shape, bool with_backward) {
+  double forward = 0;
+  for (const auto& layer : shape.layers()) forward += 2.0 * static_cast<double>(layer.in * layer.out);
+  return with_backward ? 3.0 * forward : forward;
+}
+
+double update_flops_per_step(const PpoAgent& agent) {
+  const auto& net = agent.network();
+  return agent.config().n_epochs * (mlp_flops(net.actor().shape(), true) + mlp_flops(net.critic().shape(), true));
+}
+
+void report(benchmark::State& state, double steps, double flops) {
+  state.counters["env_steps/s"] = benchmark::Counter(steps, benchmark::Counter::kIsRate);
+  state.counters["GFLOP/s"] = benchmark::Counter(flops / 1e9, benchmark::Counter::kIsRate);
+}
+
+// One PPO update (10 epochs over a 256-step rollout) — the hot loop.
+void BM_PpoUpdate(benchmark::State& state) {
+  const Config& config = paper_config();
+  PpoAgent agent(4, config.network, config.ppo, 42);
+  OtecEnv env(paper_data().train[0], config.env);
+  agent.start_task(env);
+  agent.collect_rollout(env);
+  for (auto _ : state) {
+    const UpdateStats stats = agent.update(nullptr);
+    benchmark::DoNotOptimize(stats.last.total);
+  }
+  const double steps = static_cast<double>(state.iterations()) * config.ppo.n_steps;
+  report(state, steps, steps * update_flops_per_step(agent));
+}
+BENCHMARK(BM_PpoUpdate)->Unit(benchmark::kMillisecond);
+
+// One rollout of 256 env steps (actor and critic forward per step, sampling, env).
+void BM_PpoRollout(benchmark::State& state) {
+  const Config& config = paper_config();
+  PpoAgent agent(4, config.network, config.ppo, 42);
+  OtecEnv env(paper_data().train[0], config.env);
+  agent.start_task(env);
+  for (auto _ : state) agent.collect_rollout(env);
+  const auto& net = agent.network();
+  const double per_step = mlp_flops(net.actor().shape(), false) + mlp_flops(net.critic().shape(), false);
+  const double steps = static_cast<double>(state.iterations()) * config.ppo.n_steps;
+  report(state, steps, steps * per_step);
+}
+BENCHMARK(BM_PpoRollout)->Unit(benchmark::kMillisecond);
+
+// A whole task as the protocol runs it: ≥ 3000 steps = 12 rollouts + 12 updates on T1.
+void BM_PpoTask(benchmark::State& state) {
+  const Config& config = paper_config();
+  double steps = 0, flops = 0;
+  for (auto _ : state) {
+    PpoAgent agent(4, config.network, config.ppo, 42);
+    OtecEnv env(paper_data().train[0], config.env);
+    long done = 0;
+    agent.train_task(env, config.experiment.timesteps_per_task, nullptr, [&done](long n) { done = n; });
+    steps += static_cast<double>(done);
+    flops += static_cast<double>(done) * update_flops_per_step(agent);
+  }
+  report(state, steps, flops);
+}
+BENCHMARK(BM_PpoTask)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
