@@ -28,20 +28,20 @@ void ensure_directory(const std::filesystem::path& dir) {
 
 int run_regimes(const RegimesOptions& options) {
   const Config config = load_config(options.config, options.overrides);
-  const std::vector<Regime> regimes = build_regimes(config.pipeline);
+  const ExperimentData data = prepare_experiment(config);
   std::cout << "Table III analogue: regimes of " << options.config << " (SST from " << config.pipeline.data.sst.files
             << ")\n\n"
-            << regimes_table(regimes);
+            << regimes_table(data);
   if (!options.out.empty()) {
     ensure_directory(options.out);
     const auto path = std::filesystem::path(options.out) / "regimes.csv";
-    write_file_atomically(path, regimes_csv(regimes));
+    write_file_atomically(path, regimes_csv(data));
     spdlog::info("wrote {}", path.string());
   }
   if (!options.features.empty()) {
     const auto parent = std::filesystem::path(options.features).parent_path();
     if (!parent.empty()) ensure_directory(parent);
-    write_file_atomically(options.features, features_csv(regimes));
+    write_file_atomically(options.features, features_csv(data.regimes));
     spdlog::info("wrote {}", options.features);
   }
   return 0;

@@ -23,5 +23,6 @@ void add_set_option(CLI::App& sub, std::vector<std::string>& overrides);
 Command add_regimes_command(CLI::App& app);
 Command add_config_command(CLI::App& app);
 Command add_train_command(CLI::App& app);
+Command add_eval_command(CLI::App& app);
 
 }  // namespace otec::app

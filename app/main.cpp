@@ -11,7 +11,7 @@
 namespace {
 
 void setup_logging(bool verbose, bool quiet) {
-  auto logger = spdlog::stderr_color_st("otec-crl");
+  auto logger = spdlog::stderr_color_mt("otec-crl");  // runs log from worker threads
   logger->set_pattern("%^%l%$: %v");
   spdlog::set_default_logger(logger);
   spdlog::set_level(quiet ? spdlog::level::warn : verbose ? spdlog::level::debug : spdlog::level::info);
@@ -32,6 +32,7 @@ int run(int argc, char** argv) {
   std::vector<otec::app::Command> commands;
   commands.push_back(otec::app::add_regimes_command(app));
   commands.push_back(otec::app::add_train_command(app));
+  commands.push_back(otec::app::add_eval_command(app));
   commands.push_back(otec::app::add_config_command(app));
 
   try {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <sstream>
+#include <thread>
 
 #include "core/common/errors.hpp"
 #include "core/common/format.hpp"
@@ -56,6 +57,41 @@ std::vector<std::string> parse_methods(const std::string& text, const std::vecto
     }
   }
   return methods;
+}
+
+std::vector<double> parse_lambdas(const std::string& text) {
+  std::vector<double> out;
+  for (const auto& item : split_list(text)) {
+    double value = 0.0;
+    const auto* end = item.data() + item.size();
+    auto [ptr, ec] = std::from_chars(item.data(), end, value);
+    if (item.empty() || ec != std::errc() || ptr != end || !(value >= 0.0) || value > 1e30) {
+      throw InputError("--lambda " + text + ": expected a list of numbers >= 0, like 0,1000,5000");
+    }
+    out.push_back(value);
+  }
+  if (out.empty()) throw InputError("--lambda: expected a list of numbers >= 0, like 0,1000,5000");
+  return out;
+}
+
+void add_run_selection_options(CLI::App& sub, RunSelection& selection, bool with_methods) {
+  if (with_methods)
+    sub.add_option("--methods", selection.methods, "methods: ppo,ppo_ewc (default: experiment.methods)");
+  sub.add_option("--lambda", selection.lambdas, "EWC strengths, e.g. 0,1000,5000 (default: experiment.lambda)");
+  sub.add_option("--seeds", selection.seeds, "seeds: a range 42-46 or a list 42,43 (default: experiment.seeds)");
+  sub.add_option("--threads", selection.threads, "runs in parallel (default: all cores)")
+      ->check(CLI::PositiveNumber.description(" >= 1"));
+}
+
+void apply_run_selection(const RunSelection& selection, Config& config) {
+  if (!selection.methods.empty()) config.experiment.methods = parse_methods(selection.methods, {"ppo", "ppo_ewc"});
+  if (!selection.lambdas.empty()) config.experiment.lambda = parse_lambdas(selection.lambdas);
+  if (!selection.seeds.empty()) config.experiment.seeds = parse_seeds(selection.seeds);
+}
+
+int thread_count(const RunSelection& selection) {
+  if (selection.threads > 0) return selection.threads;
+  return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
 }
 
 }  // namespace otec::app

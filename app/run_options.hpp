@@ -1,7 +1,10 @@
 #pragma once
-// Parsing of the run-selection flags shared by train, ablate and eval.
+// The run-selection flags shared by train, ablate and eval, and what they resolve to.
+#include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
+
+#include "core/experiment/config.hpp"
 
 namespace otec::app {
 
@@ -9,7 +12,19 @@ namespace otec::app {
 std::vector<int> parse_seeds(const std::string& text);
 // "ppo,ppo_ewc" → methods; throws InputError naming --methods.
 std::vector<std::string> parse_methods(const std::string& text, const std::vector<std::string>& known);
+// "0,1000,5000" → λ values ≥ 0; throws InputError naming --lambda.
+std::vector<double> parse_lambdas(const std::string& text);
 // "T1,T2" → names.
 std::vector<std::string> split_list(const std::string& text);
+
+struct RunSelection {
+  std::string methods, lambdas, seeds;  // empty: the config's experiment section
+  int threads = 0;                      // 0: all cores
+};
+
+void add_run_selection_options(CLI::App& sub, RunSelection& selection, bool with_methods);
+// Writes the flags into the config's experiment section, so config.resolved.yaml says what ran.
+void apply_run_selection(const RunSelection& selection, Config& config);
+int thread_count(const RunSelection& selection);
 
 }  // namespace otec::app

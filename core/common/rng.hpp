@@ -4,7 +4,10 @@
 // here, since the standard library's distributions differ between implementations.
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <random>
+#include <sstream>
+#include <string>
 #include <vector>
 
 namespace otec {
@@ -44,6 +47,25 @@ class Rng {
   void permutation(std::vector<std::size_t>& order) {
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
     for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[below(i)]);
+  }
+
+  // The whole generator state as text (engine, and the Box–Muller spare), for checkpoints.
+  std::string state() const {
+    std::ostringstream out;
+    out << engine_ << ' ' << (has_spare_ ? 1 : 0) << ' ' << std::hexfloat << spare_;
+    return out.str();
+  }
+  // Restores state(); returns false if the text is not a state.
+  bool set_state(const std::string& text) {
+    std::istringstream in(text);
+    std::mt19937_64 engine;
+    int spare_flag = 0;
+    std::string spare_text;
+    if (!(in >> engine >> spare_flag >> spare_text)) return false;
+    engine_ = engine;
+    has_spare_ = spare_flag != 0;
+    spare_ = std::strtod(spare_text.c_str(), nullptr);
+    return true;
   }
 
  private:

@@ -364,27 +364,43 @@ std::string closest_word(const std::string& word, const std::vector<std::string>
   return best;
 }
 
-ConfigMarks read_yaml_config(const std::filesystem::path& file, const DescribeRoot& describe) {
+namespace {
+
+ConfigMarks read_root(const std::string& origin, const std::function<YAML::Node()>& load,
+                      const DescribeRoot& describe) {
   ConfigMarks marks;
-  marks.file = file.string();
-  std::error_code ec;
-  if (!std::filesystem::exists(file, ec)) throw InputError(file.string() + ": config file not found");
-  if (std::filesystem::is_directory(file, ec))
-    throw InputError(file.string() + ": is a directory, expected a YAML config file");
+  marks.file = origin;
   YAML::Node root;
   try {
-    root = YAML::LoadFile(file.string());
+    root = load();
   } catch (const YAML::BadFile&) {
-    throw InputError(file.string() + ": cannot read config file");
+    throw InputError(origin + ": cannot read config file");
   } catch (const YAML::Exception& e) {
-    throw InputError(file.string() + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
+    throw InputError(origin + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
                      ": YAML syntax error: " + e.msg);
   }
-  if (!root.IsMap()) throw InputError(file.string() + ": expected a mapping of keys at the top level");
+  if (!root.IsMap()) throw InputError(origin + ": expected a mapping of keys at the top level");
   YamlReader reader(root, "", marks);
   describe(reader);
   reader.reject_unknown_keys();
   return marks;
+}
+
+}  // namespace
+
+ConfigMarks read_yaml_config(const std::filesystem::path& file, const DescribeRoot& describe) {
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec)) throw InputError(file.string() + ": config file not found");
+  if (std::filesystem::is_directory(file, ec)) {
+    throw InputError(file.string() + ": is a directory, expected a YAML config file");
+  }
+  return read_root(
+      file.string(), [&file] { return YAML::LoadFile(file.string()); }, describe);
+}
+
+ConfigMarks read_yaml_config_text(const std::string& text, const std::string& origin, const DescribeRoot& describe) {
+  return read_root(
+      origin, [&text] { return YAML::Load(text); }, describe);
 }
 
 void apply_override(const std::string& assignment, const DescribeRoot& describe) {

@@ -28,6 +28,9 @@ class ConfigMarks {
 // required keys and YAML syntax errors throw InputError naming file, line:column and key.
 ConfigMarks read_yaml_config(const std::filesystem::path& file, const DescribeRoot& describe);
 
+// The same for YAML text (e.g. a config stored in a checkpoint); `origin` names it in errors.
+ConfigMarks read_yaml_config_text(const std::string& text, const std::string& origin, const DescribeRoot& describe);
+
 // Applies one `key.path=value` override; the value is parsed as YAML by the key's type.
 // List elements are addressed by name or index: regimes.T2.reward.flow_penalty=0.5.
 void apply_override(const std::string& assignment, const DescribeRoot& describe);

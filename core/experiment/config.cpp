@@ -21,6 +21,7 @@ void describe(ConfigVisitor& v, Config& c) {
   v.section("env", "OTEC environment", [&c](ConfigVisitor& s) { describe(s, c.env); });
   v.section("network", "actor and critic MLPs", [&c](ConfigVisitor& s) { describe(s, c.network); });
   v.section("ppo", "PPO hyperparameters", [&c](ConfigVisitor& s) { describe(s, c.ppo); });
+  v.section("ewc", "Elastic Weight Consolidation", [&c](ConfigVisitor& s) { describe(s, c.ewc); });
   v.section("experiment", "sequential protocol and runs", [&c](ConfigVisitor& s) { describe(s, c.experiment); });
 }
 
@@ -134,6 +135,13 @@ Config load_config(const std::filesystem::path& file, const std::vector<std::str
   const DescribeRoot root = [&config](ConfigVisitor& v) { describe(v, config); };
   const ConfigMarks marks = read_yaml_config(file, root);
   for (const auto& assignment : overrides) apply_override(assignment, root);
+  validate_config(config, marks);
+  return config;
+}
+
+Config load_config_text(const std::string& yaml, const std::string& origin) {
+  Config config;
+  const ConfigMarks marks = read_yaml_config_text(yaml, origin, [&config](ConfigVisitor& v) { describe(v, config); });
   validate_config(config, marks);
   return config;
 }

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/cl/ewc_config.hpp"
 #include "core/common/yaml_config.hpp"
 #include "core/env/env_config.hpp"
 #include "core/experiment/experiment_config.hpp"
@@ -20,6 +21,7 @@ struct Config {
   EnvConfig env;
   NetworkConfig network;
   PpoConfig ppo;
+  EwcConfig ewc;
   ExperimentConfig experiment;
 };
 
@@ -27,6 +29,9 @@ void describe(ConfigVisitor& v, Config& c);
 
 // Reads `file`, applies `--set` overrides in order, validates. Throws InputError.
 Config load_config(const std::filesystem::path& file, const std::vector<std::string>& overrides = {});
+
+// The same for config text (a checkpoint's), `origin` naming it in errors.
+Config load_config_text(const std::string& yaml, const std::string& origin);
 
 // Semantic checks (ranges, uniqueness); `marks` points errors at file:line:column.
 void validate_config(const Config& config, const ConfigMarks& marks);

@@ -51,15 +51,28 @@ RunResult run_protocol(const Config& config, const ExperimentData& data, const R
   result.spec = spec;
   result.tasks = tasks;
   PpoAgent agent(static_cast<int>(kFeatureCount), config.network, config.ppo, static_cast<std::uint64_t>(spec.seed));
+  const long interval = config.experiment.eval_interval > 0 ? config.experiment.eval_interval : config.ppo.n_steps;
+  long run_steps = 0, last_eval = 0;
   for (std::size_t j = 0; j < tasks.size(); ++j) {
     OtecEnv env(data.train[tasks[j]], config.env);
-    long steps = 0;
-    agent.train_task(env, config.experiment.timesteps_per_task, regularizer, [&steps](long done) { steps = done; });
+    long task_steps = 0;
+    agent.train_task(env, config.experiment.timesteps_per_task, regularizer, [&](long done) {
+      run_steps += done - task_steps;
+      task_steps = done;
+      if (run_steps - last_eval >= interval) {
+        result.curve.push_back({j, run_steps, evaluate_all(agent, data, config.env)});
+        last_eval = run_steps;
+      }
+    });
+    // Algorithm 1, lines 16–17: the Fisher on the final rollout, then θ* ← θ.
     if (regularizer != nullptr) {
       regularizer->end_task({agent.network(), agent.parameters(), agent.buffer().observations, agent.fisher_rng()});
     }
     result.rewards.push_back(evaluate_all(agent, data, config.env));
-    if (observer.task_done) observer.task_done(spec, j, steps, result.rewards.back());
+    if (observer.task_done) {
+      observer.task_done(
+          {spec, j, data.regimes[tasks[j]].config.name, task_steps, result.rewards.back(), agent, regularizer});
+    }
   }
   return result;
 }

@@ -33,15 +33,34 @@ struct RunSpec {
   std::string label() const;  // "ppo seed 42", "ppo_ewc λ=5000 seed 42"
 };
 
+// What an observer sees when a run finishes a task (progress, checkpoints).
+struct TaskSnapshot {
+  const RunSpec& spec;
+  std::size_t task;                    // index in training order
+  std::string regime;                  // the regime just trained
+  long steps;                          // env steps of this task
+  const std::vector<double>& rewards;  // R[task][k] for every regime k
+  const PpoAgent& agent;
+  const Regularizer* regularizer;
+};
+
 struct RunObserver {
-  // After each task: the mean reward on every regime's eval split.
-  std::function<void(const RunSpec&, std::size_t task, long steps, const std::vector<double>& rewards)> task_done;
+  std::function<void(const TaskSnapshot&)> task_done;  // may be called from several threads
+};
+
+// One learning-curve evaluation (Fig. 6): during training of `task`, after `step` env steps
+// of the whole run, the mean reward on every regime's eval split.
+struct CurvePoint {
+  std::size_t task;
+  long step;
+  std::vector<double> rewards;
 };
 
 struct RunResult {
   RunSpec spec;
   std::vector<std::size_t> tasks;            // regime index of each task, in training order
   std::vector<std::vector<double>> rewards;  // R[j][k]: after task j, on regime k (Eq. 15)
+  std::vector<CurvePoint> curve;
 };
 
 // Mean per-step reward of the deterministic policy on each regime's eval split.

@@ -6,21 +6,25 @@
 
 namespace otec {
 
-std::string regimes_table(const std::vector<Regime>& regimes) {
-  TextTable table({"regime", "description", "train", "eval", "μSST °C", "σSST °C", "min °C", "max °C", "mean ΔT̂"});
-  for (const auto& r : regimes) {
+std::string regimes_table(const ExperimentData& data) {
+  TextTable table({"regime", "description", "train", "eval", "μSST °C", "σSST °C", "min °C", "max °C", "mean ΔT̂",
+                   "oracle train", "oracle eval", "random eval"});
+  for (std::size_t k = 0; k < data.regimes.size(); ++k) {
+    const Regime& r = data.regimes[k];
     table.add_row({r.config.name, r.config.description, std::to_string(r.train.size()), std::to_string(r.eval.size()),
                    format_fixed(r.stats.mu_sst, 2), format_fixed(r.stats.sigma_sst, 2),
                    format_fixed(r.stats.min_sst, 2), format_fixed(r.stats.max_sst, 2),
-                   format_fixed(r.stats.dt_hat_mean, 4)});
+                   format_fixed(r.stats.dt_hat_mean, 4), format_fixed(data.oracle_train[k], 4),
+                   format_fixed(data.oracle_eval[k], 4), format_fixed(data.random_eval[k], 4)});
   }
   return table.render();
 }
 
-std::string regimes_csv(const std::vector<Regime>& regimes) {
-  CsvTable csv(
-      {"regime", "description", "n_train", "n_eval", "mu_sst", "sigma_sst", "min_sst", "max_sst", "dt_hat_mean"});
-  for (const auto& r : regimes) {
+std::string regimes_csv(const ExperimentData& data) {
+  CsvTable csv({"regime", "description", "n_train", "n_eval", "mu_sst", "sigma_sst", "min_sst", "max_sst",
+                "dt_hat_mean", "oracle_train", "oracle_eval", "random_eval"});
+  for (std::size_t k = 0; k < data.regimes.size(); ++k) {
+    const Regime& r = data.regimes[k];
     csv.add(CsvRow()
                 .add(r.config.name)
                 .add(r.config.description)
@@ -30,7 +34,10 @@ std::string regimes_csv(const std::vector<Regime>& regimes) {
                 .add(r.stats.sigma_sst)
                 .add(r.stats.min_sst)
                 .add(r.stats.max_sst)
-                .add(r.stats.dt_hat_mean));
+                .add(r.stats.dt_hat_mean)
+                .add(data.oracle_train[k])
+                .add(data.oracle_eval[k])
+                .add(data.random_eval[k]));
   }
   return csv.text();
 }

@@ -4,12 +4,13 @@
 #include <string>
 #include <vector>
 
-#include "core/sst/regime.hpp"
+#include "core/experiment/protocol.hpp"
 
 namespace otec {
 
-std::string regimes_table(const std::vector<Regime>& regimes);
-std::string regimes_csv(const std::vector<Regime>& regimes);
+// With the oracle and random references of each regime's splits (env config applied).
+std::string regimes_table(const ExperimentData& data);
+std::string regimes_csv(const ExperimentData& data);
 std::string features_csv(const std::vector<Regime>& regimes);
 
 }  // namespace otec

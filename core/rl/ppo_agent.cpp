@@ -9,6 +9,7 @@ namespace otec {
 
 PpoAgent::PpoAgent(int observation_size, const NetworkConfig& network, const PpoConfig& ppo, std::uint64_t seed)
     : config_(ppo),
+      network_config_(network),
       network_(observation_size, network),
       params_(Eigen::VectorXf::Zero(network_.parameter_count())),
       grads_(Eigen::VectorXf::Zero(network_.parameter_count())),

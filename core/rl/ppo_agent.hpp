@@ -31,11 +31,18 @@ class PpoAgent {
   PpoAgent(int observation_size, const NetworkConfig& network, const PpoConfig& ppo, std::uint64_t seed);
 
   const ActorCritic<float>& network() const { return network_; }
+  const NetworkConfig& network_config() const { return network_config_; }
   Eigen::VectorXf& parameters() { return params_; }
   const Eigen::VectorXf& parameters() const { return params_; }
   Adam& optimizer() { return adam_; }
   const RolloutBuffer& buffer() const { return buffer_; }
   Rng& fisher_rng() { return fisher_rng_; }
+  Rng& action_rng() { return action_rng_; }
+  Rng& minibatch_rng() { return minibatch_rng_; }
+  const Rng& fisher_rng() const { return fisher_rng_; }
+  const Rng& action_rng() const { return action_rng_; }
+  const Rng& minibatch_rng() const { return minibatch_rng_; }
+  const Adam& optimizer() const { return adam_; }
   const PpoConfig& config() const { return config_; }
 
   // Resets the env (SB3 resets at every learn(): a task switch).
@@ -55,6 +62,7 @@ class PpoAgent {
   float value_of(const float* observation);
 
   PpoConfig config_;
+  NetworkConfig network_config_;
   ActorCritic<float> network_;
   Eigen::VectorXf params_;
   Eigen::VectorXf grads_;

@@ -1,0 +1,70 @@
+// `otec-crl eval`: evaluate saved checkpoints on a config's regimes (by default the run's own).
+#include <spdlog/spdlog.h>
+
+#include <iostream>
+
+#include "app/command.hpp"
+#include "app/output_directory.hpp"
+#include "core/common/atomic_file.hpp"
+#include "core/common/format.hpp"
+#include "core/common/text_table.hpp"
+#include "core/experiment/checkpoint_eval.hpp"
+#include "core/experiment/results_csv.hpp"
+
+namespace otec::app {
+namespace {
+
+struct EvalOptions {
+  std::string checkpoints;
+  std::string config;
+  std::string out;
+  bool all = false;
+  bool force = false;
+  std::vector<std::string> overrides;
+};
+
+int run_eval(const EvalOptions& options) {
+  const std::vector<Checkpoint> checkpoints = load_checkpoints(options.checkpoints, options.all);
+  const Config config = options.config.empty() ? load_config_text(checkpoints.front().config_yaml,
+                                                                  options.checkpoints + " (stored config)")
+                                               : load_config(options.config, options.overrides);
+  const std::filesystem::path out = options.out.empty()
+                                        ? std::filesystem::path(options.checkpoints).parent_path() / "eval"
+                                        : std::filesystem::path(options.out);
+  prepare_output_directory(out, options.force);
+  const ExperimentData data = prepare_experiment(config);
+
+  std::string csv = kRewardsHeader;
+  std::vector<std::string> header = {"run", "trained through"};
+  for (const auto& r : data.regimes) header.push_back(r.config.name);
+  TextTable table(header);
+  for (const auto& c : checkpoints) {
+    const RunSpec spec{c.method, c.lambda, c.seed};
+    const std::vector<double> rewards = evaluate_checkpoint(c, config, data, options.checkpoints);
+    append_reward_rows(csv, spec, c.trained_through, rewards, data);
+    std::vector<std::string> row = {spec.label(), c.trained_through};
+    for (double r : rewards) row.push_back(format_fixed(r, 4));
+    table.add_row(row);
+  }
+  write_file_atomically(out / "rewards.csv", csv);
+  std::cout << "Deterministic average reward per step on each regime's eval split\n\n" << table.render();
+  spdlog::info("evaluated {} checkpoint(s); wrote {}", checkpoints.size(), (out / "rewards.csv").string());
+  return 0;
+}
+
+}  // namespace
+
+Command add_eval_command(CLI::App& app) {
+  auto options = std::make_shared<EvalOptions>();
+  CLI::App* sub = app.add_subcommand("eval", "Evaluate saved checkpoints on a config's regimes");
+  sub->add_option("--checkpoints", options->checkpoints, "checkpoint directory (e.g. results/paper/checkpoints)")
+      ->required();
+  sub->add_option("--config", options->config, "evaluate on this config's regimes (default: the run's own config)");
+  sub->add_option("--out", options->out, "output directory for rewards.csv (default: <checkpoints>/../eval)");
+  sub->add_flag("--all", options->all, "every task's checkpoint, not only each run's last");
+  sub->add_flag("--force", options->force, "overwrite results already in --out");
+  add_set_option(*sub, options->overrides);
+  return {sub, [options] { return run_eval(*options); }};
+}
+
+}  // namespace otec::app

@@ -1,0 +1,49 @@
+#pragma once
+// EWC (Kirkpatrick et al.; paper Eq. 11–12): after each task, the diagonal Fisher of the
+// policy F_i = mean over the final rollout's states of (∂ log π(a|s)/∂θ_i)², a ~ π(·|s),
+// from per-sample squared gradients; while training later tasks the loss gains
+// λ·Σ_i F_i (θ_i − θ*_i)² (no ½), whose gradient 2λ·F∘(θ − θ*) joins PPO's before clipping.
+#include <Eigen/Dense>
+#include <vector>
+
+#include "core/cl/ewc_config.hpp"
+#include "core/cl/regularizer.hpp"
+
+namespace otec {
+
+enum class FisherMode { sum, replace, online, separate };
+FisherMode parse_fisher_mode(const std::string& name);
+
+// The empirical diagonal Fisher over the whole parameter vector (zeros where a parameter
+// is not regularized): the mean net and log σ from log π, the critic (if asked) from V.
+Eigen::VectorXf diagonal_fisher(const ActorCritic<float>& network, const Eigen::VectorXf& parameters,
+                                const Eigen::MatrixXf& states, Rng& rng, bool include_critic);
+
+struct EwcAnchor {
+  Eigen::VectorXf fisher;
+  Eigen::VectorXf parameters;  // θ*
+};
+
+class Ewc final : public Regularizer {
+ public:
+  Ewc(double lambda, const EwcConfig& config);
+
+  double penalty(const Eigen::Ref<const Eigen::VectorXf>& parameters) const override;
+  void add_gradient(const Eigen::Ref<const Eigen::VectorXf>& parameters,
+                    Eigen::Ref<Eigen::VectorXf> gradient) const override;
+  void end_task(const TaskEnd& task) override;
+
+  // Combines one task's Fisher with what came before, as the mode says.
+  void consolidate(const Eigen::VectorXf& task_fisher, const Eigen::VectorXf& parameters);
+  const std::vector<EwcAnchor>& anchors() const { return anchors_; }
+  std::vector<EwcAnchor>& anchors() { return anchors_; }  // for checkpoints
+  double lambda() const { return lambda_; }
+
+ private:
+  double lambda_;
+  EwcConfig config_;
+  FisherMode mode_;
+  std::vector<EwcAnchor> anchors_;  // one, except in separate mode (one per task)
+};
+
+}  // namespace otec

@@ -1,0 +1,26 @@
+#pragma once
+#include <string>
+
+#include "core/common/config_schema.hpp"
+
+namespace otec {
+
+// `ewc`: Elastic Weight Consolidation (paper §3.8, Eq. 11–12). λ is set per run by
+// `experiment.lambda` (or --lambda), so a sweep shares one config.
+struct EwcConfig {
+  std::string fisher = "sum";      // sum | replace | online | separate: how task Fishers combine
+  double online_decay = 1.0;       // γ of online EWC: F ← γ·F + F_k
+  bool regularize_critic = false;  // also anchor the critic (importance (∂V/∂φ)²)
+};
+
+inline void describe(ConfigVisitor& v, EwcConfig& c) {
+  v.field({"fisher",
+           &c.fisher,
+           "combining task Fishers: sum (F+F_k), replace (F_k), online (γF+F_k), separate",
+           false,
+           {"sum", "replace", "online", "separate"}});
+  v.field({"online_decay", &c.online_decay, "γ of fisher: online, in [0, 1]"});
+  v.field({"regularize_critic", &c.regularize_critic, "also anchor the critic, with importance (∂V/∂φ)²"});
+}
+
+}  // namespace otec

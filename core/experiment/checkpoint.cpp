@@ -1,0 +1,309 @@
+#include "core/experiment/checkpoint.hpp"
+
+#include <netcdf.h>
+#include <unistd.h>
+
+#include "core/common/errors.hpp"
+#include "core/common/format.hpp"
+#include "core/sst/netcdf_file.hpp"
+
+namespace otec {
+namespace {
+
+void ok(int status, const std::string& path, const std::string& what) {
+  if (status != NC_NOERR) throw RunError("writing checkpoint " + path + ": " + what + ": " + nc_strerror(status));
+}
+
+std::string layer_shapes(const MlpShape& shape) {
+  std::vector<std::string> parts;
+  for (const auto& l : shape.layers()) parts.push_back(std::to_string(l.out) + "x" + std::to_string(l.in));
+  return join(parts, ",");
+}
+
+class NcWriter {
+ public:
+  NcWriter(const std::string& path) : path_(path) {
+    ok(nc_create(path.c_str(), NC_CLOBBER | NC_NETCDF4, &id_), path_, "create");
+  }
+  ~NcWriter() {
+    if (id_ >= 0) nc_close(id_);
+  }
+  NcWriter(const NcWriter&) = delete;
+  NcWriter& operator=(const NcWriter&) = delete;
+  int dim(const char* name, std::size_t length) {
+    int d = -1;
+    ok(nc_def_dim(id_, name, length, &d), path_, name);
+    return d;
+  }
+  int var(const char* name, nc_type type, std::vector<int> dims, const char* long_name) {
+    int v = -1;
+    ok(nc_def_var(id_, name, type, static_cast<int>(dims.size()), dims.data(), &v), path_, name);
+    text(v, "long_name", long_name);
+    return v;
+  }
+  void text(int var, const char* name, const std::string& value) {
+    ok(nc_put_att_text(id_, var, name, value.size(), value.c_str()), path_, name);
+  }
+  void integer(const char* name, long long value) {
+    ok(nc_put_att_longlong(id_, NC_GLOBAL, name, NC_INT64, 1, &value), path_, name);
+  }
+  void integers(const char* name, const std::vector<int>& values) {
+    ok(nc_put_att_int(id_, NC_GLOBAL, name, NC_INT, values.size(), values.data()), path_, name);
+  }
+  void real(const char* name, double value) {
+    ok(nc_put_att_double(id_, NC_GLOBAL, name, NC_DOUBLE, 1, &value), path_, name);
+  }
+  void end_definitions() { ok(nc_enddef(id_), path_, "enddef"); }
+  void put(int var, const float* data) { ok(nc_put_var_float(id_, var, data), path_, "data"); }
+  void put(int var, const double* data) { ok(nc_put_var_double(id_, var, data), path_, "data"); }
+  void close() {
+    ok(nc_close(id_), path_, "close");
+    id_ = -1;
+  }
+
+ private:
+  std::string path_;
+  int id_ = -1;
+};
+
+}  // namespace
+
+std::string run_directory_name(const RunSpec& spec) {
+  return spec.method + "_l" + format_double(spec.lambda) + "_s" + std::to_string(spec.seed);
+}
+
+Checkpoint make_checkpoint(const TaskSnapshot& t, const ExperimentData& data, const std::string& config_yaml) {
+  Checkpoint c;
+  c.method = t.spec.method;
+  c.lambda = t.spec.lambda;
+  c.seed = t.spec.seed;
+  c.task_index = static_cast<int>(t.task);
+  c.trained_through = t.regime;
+  const auto& net = t.agent.network();
+  c.observation_size = static_cast<int>(net.actor().shape().inputs());
+  c.action_size = kActionSize;
+  c.network = t.agent.network_config();
+  c.parameters = t.agent.parameters();
+  c.adam_m = t.agent.optimizer().first_moment();
+  c.adam_v = t.agent.optimizer().second_moment();
+  c.adam_step = t.agent.optimizer().step_count();
+  if (const auto* ewc = dynamic_cast<const Ewc*>(t.regularizer)) c.anchors = ewc->anchors();
+  for (const auto& regime : data.regimes) {
+    c.regime_names.push_back(regime.config.name);
+    c.standardization.push_back(regime.standardization);
+  }
+  c.rng_action = t.agent.action_rng().state();
+  c.rng_minibatch = t.agent.minibatch_rng().state();
+  c.rng_fisher = t.agent.fisher_rng().state();
+  c.config_yaml = config_yaml;
+  return c;
+}
+
+void write_checkpoint(const std::filesystem::path& path, const Checkpoint& c) {
+  const std::string temp = path.string() + ".tmp." + std::to_string(::getpid());
+  {
+    NcWriter nc(temp);
+    const int params = nc.dim("parameter", static_cast<std::size_t>(c.parameters.size()));
+    const int actions = nc.dim("action", static_cast<std::size_t>(c.action_size));
+    const int anchors = nc.dim("anchor", c.anchors.size());
+    const int regimes = nc.dim("regime", c.regime_names.size());
+    const int features = nc.dim("feature", kFeatureCount);
+    const int v_params = nc.var("parameters", NC_FLOAT, {params}, "flat parameters [actor | log_std | critic]");
+    const int v_log_std = nc.var("log_std", NC_FLOAT, {actions}, "log standard deviation of the Gaussian policy");
+    const int v_m = nc.var("adam_m", NC_FLOAT, {params}, "Adam first moment");
+    const int v_v = nc.var("adam_v", NC_FLOAT, {params}, "Adam second moment");
+    const int v_fisher = nc.var("fisher", NC_FLOAT, {anchors, params}, "EWC diagonal Fisher per anchor");
+    const int v_anchor = nc.var("anchor", NC_FLOAT, {anchors, params}, "EWC anchor parameters theta* per anchor");
+    const int v_mean =
+        nc.var("standardization_mean", NC_DOUBLE, {regimes, features}, "feature means (mean, std, min, max)");
+    const int v_std = nc.var("standardization_std", NC_DOUBLE, {regimes, features}, "feature standard deviations");
+    nc.integer("format_version", c.format_version);
+    nc.text(NC_GLOBAL, "method", c.method);
+    nc.real("lambda", c.lambda);
+    nc.integer("seed", c.seed);
+    nc.integer("task_index", c.task_index);
+    nc.text(NC_GLOBAL, "trained_through", c.trained_through);
+    nc.integer("observation_size", c.observation_size);
+    nc.integer("action_size", c.action_size);
+    nc.integers("hidden", c.network.hidden);
+    nc.text(NC_GLOBAL, "activation", c.network.activation);
+    nc.real("log_std_init", c.network.log_std_init);
+    const ActorCritic<float> net(c.observation_size, c.network);
+    nc.text(NC_GLOBAL, "actor_layers", layer_shapes(net.actor().shape()));
+    nc.text(NC_GLOBAL, "critic_layers", layer_shapes(net.critic().shape()));
+    nc.integer("log_std_offset", net.log_std_offset());
+    nc.integer("critic_offset", net.critic_offset());
+    nc.integer("adam_step", c.adam_step);
+    nc.text(NC_GLOBAL, "regimes", join(c.regime_names, ","));
+    nc.text(NC_GLOBAL, "rng_action", c.rng_action);
+    nc.text(NC_GLOBAL, "rng_minibatch", c.rng_minibatch);
+    nc.text(NC_GLOBAL, "rng_fisher", c.rng_fisher);
+    nc.text(NC_GLOBAL, "config_yaml", c.config_yaml);
+    nc.text(NC_GLOBAL, "Conventions", "otec-crl checkpoint");
+    nc.end_definitions();
+    nc.put(v_params, c.parameters.data());
+    nc.put(v_log_std, c.parameters.data() + net.log_std_offset());
+    nc.put(v_m, c.adam_m.data());
+    nc.put(v_v, c.adam_v.data());
+    if (!c.anchors.empty()) {
+      Eigen::MatrixXf fisher(c.parameters.size(), static_cast<Eigen::Index>(c.anchors.size()));
+      Eigen::MatrixXf anchor(c.parameters.size(), static_cast<Eigen::Index>(c.anchors.size()));
+      for (std::size_t a = 0; a < c.anchors.size(); ++a) {
+        fisher.col(static_cast<Eigen::Index>(a)) = c.anchors[a].fisher;
+        anchor.col(static_cast<Eigen::Index>(a)) = c.anchors[a].parameters;
+      }
+      nc.put(v_fisher, fisher.data());  // column-major (params × anchors) = row-major (anchors × params)
+      nc.put(v_anchor, anchor.data());
+    }
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> mean(c.regime_names.size(), kFeatureCount),
+        std(c.regime_names.size(), kFeatureCount);
+    for (std::size_t r = 0; r < c.regime_names.size(); ++r) {
+      for (std::size_t k = 0; k < kFeatureCount; ++k) {
+        mean(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(k)) = c.standardization[r].mean[k];
+        std(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(k)) = c.standardization[r].std[k];
+      }
+    }
+    if (!c.regime_names.empty()) {
+      nc.put(v_mean, mean.data());
+      nc.put(v_std, std.data());
+    }
+    nc.close();
+  }
+  std::error_code ec;
+  std::filesystem::rename(temp, path, ec);
+  if (ec) throw RunError("cannot rename " + temp + " to " + path.string() + ": " + ec.message());
+}
+
+std::filesystem::path CheckpointWriter::write(const Checkpoint& c) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  const auto dir = directory_ / run_directory_name({c.method, c.lambda, c.seed});
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw RunError("cannot create " + dir.string() + ": " + ec.message());
+  const auto path = dir / ("after_" + c.trained_through + ".nc");
+  write_checkpoint(path, c);
+  return path;
+}
+
+namespace {
+
+class CheckpointReader {
+ public:
+  explicit CheckpointReader(const std::filesystem::path& path) : path_(path.string()), file_(path_) {}
+  [[noreturn]] void fail(const std::string& what) const {
+    throw InputError(path_ + ": not a readable otec-crl checkpoint (" + what + ")");
+  }
+  long long integer(const char* name) const {
+    const auto v = file_.numeric_attribute(NC_GLOBAL, name);
+    if (!v || v->empty()) fail("attribute " + std::string(name) + " missing");
+    return static_cast<long long>((*v)[0]);
+  }
+  double real(const char* name) const {
+    const auto v = file_.numeric_attribute(NC_GLOBAL, name);
+    if (!v || v->empty()) fail("attribute " + std::string(name) + " missing");
+    return (*v)[0];
+  }
+  std::vector<int> integers(const char* name) const {
+    const auto v = file_.numeric_attribute(NC_GLOBAL, name);
+    if (!v) fail("attribute " + std::string(name) + " missing");
+    return {v->begin(), v->end()};
+  }
+  std::string text(const char* name) const {
+    const auto v = file_.text_attribute(NC_GLOBAL, name);
+    if (!v) fail("attribute " + std::string(name) + " missing");
+    return *v;
+  }
+  Eigen::VectorXf floats(const char* name, Eigen::Index expected) const {
+    const auto id = file_.find_variable(name);
+    if (!id) fail("variable " + std::string(name) + " missing");
+    const std::vector<double> values = file_.read_all_doubles(*id);
+    if (static_cast<Eigen::Index>(values.size()) != expected)
+      fail("variable " + std::string(name) + " has the wrong size");
+    return Eigen::Map<const Eigen::VectorXd>(values.data(), expected).cast<float>();
+  }
+  std::vector<double> doubles(const char* name) const {
+    const auto id = file_.find_variable(name);
+    if (!id) fail("variable " + std::string(name) + " missing");
+    return file_.read_all_doubles(*id);
+  }
+
+ private:
+  std::string path_;
+  NcFile file_;
+};
+
+}  // namespace
+
+Checkpoint read_checkpoint(const std::filesystem::path& path) {
+  const CheckpointReader in(path);
+  Checkpoint c;
+  c.format_version = static_cast<int>(in.integer("format_version"));
+  if (c.format_version != kCheckpointFormatVersion) {
+    throw InputError(path.string() + ": checkpoint format version " + std::to_string(c.format_version) +
+                     " is not supported (this otec-crl reads version " + std::to_string(kCheckpointFormatVersion) +
+                     ")");
+  }
+  c.method = in.text("method");
+  c.lambda = in.real("lambda");
+  c.seed = static_cast<int>(in.integer("seed"));
+  c.task_index = static_cast<int>(in.integer("task_index"));
+  c.trained_through = in.text("trained_through");
+  c.observation_size = static_cast<int>(in.integer("observation_size"));
+  c.action_size = static_cast<int>(in.integer("action_size"));
+  c.network.hidden = in.integers("hidden");
+  c.network.activation = in.text("activation");
+  c.network.log_std_init = in.real("log_std_init");
+  if (c.observation_size != static_cast<int>(kFeatureCount) || c.action_size != kActionSize) {
+    in.fail("observation/action sizes " + std::to_string(c.observation_size) + "/" + std::to_string(c.action_size));
+  }
+  for (int w : c.network.hidden) {
+    if (w <= 0) in.fail("hidden widths");
+  }
+  if (c.network.activation != "relu" && c.network.activation != "tanh") in.fail("activation");
+  const ActorCritic<float> net(c.observation_size, c.network);
+  if (in.text("actor_layers") != layer_shapes(net.actor().shape()) ||
+      in.text("critic_layers") != layer_shapes(net.critic().shape())) {
+    in.fail("layer shapes disagree with hidden");
+  }
+  const Eigen::Index n = net.parameter_count();
+  c.parameters = in.floats("parameters", n);
+  c.adam_m = in.floats("adam_m", n);
+  c.adam_v = in.floats("adam_v", n);
+  c.adam_step = in.integer("adam_step");
+  const std::vector<double> fisher = in.doubles("fisher"), anchor = in.doubles("anchor");
+  if (fisher.size() != anchor.size() || fisher.size() % static_cast<std::size_t>(n) != 0)
+    in.fail("fisher/anchor sizes");
+  for (std::size_t a = 0; a < fisher.size() / static_cast<std::size_t>(n); ++a) {
+    const auto offset = static_cast<std::ptrdiff_t>(a * static_cast<std::size_t>(n));
+    c.anchors.push_back({Eigen::Map<const Eigen::VectorXd>(fisher.data() + offset, n).cast<float>(),
+                         Eigen::Map<const Eigen::VectorXd>(anchor.data() + offset, n).cast<float>()});
+  }
+  const std::string names = in.text("regimes");
+  c.regime_names = names.empty() ? std::vector<std::string>{} : [&names] {
+    std::vector<std::string> out;
+    std::size_t start = 0;
+    for (std::size_t comma; (comma = names.find(',', start)) != std::string::npos; start = comma + 1) {
+      out.push_back(names.substr(start, comma - start));
+    }
+    out.push_back(names.substr(start));
+    return out;
+  }();
+  const std::vector<double> mean = in.doubles("standardization_mean"), std = in.doubles("standardization_std");
+  if (mean.size() != c.regime_names.size() * kFeatureCount || std.size() != mean.size())
+    in.fail("standardization sizes");
+  for (std::size_t r = 0; r < c.regime_names.size(); ++r) {
+    Standardization s;
+    for (std::size_t k = 0; k < kFeatureCount; ++k) {
+      s.mean[k] = mean[r * kFeatureCount + k];
+      s.std[k] = std[r * kFeatureCount + k];
+    }
+    c.standardization.push_back(s);
+  }
+  c.rng_action = in.text("rng_action");
+  c.rng_minibatch = in.text("rng_minibatch");
+  c.rng_fisher = in.text("rng_fisher");
+  c.config_yaml = in.text("config_yaml");
+  return c;
+}
+
+}  // namespace otec

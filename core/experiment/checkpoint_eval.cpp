@@ -1,0 +1,61 @@
+#include "core/experiment/checkpoint_eval.hpp"
+
+#include <algorithm>
+#include <map>
+#include <tuple>
+
+#include "core/common/errors.hpp"
+#include "core/common/format.hpp"
+
+namespace otec {
+namespace {
+
+std::string describe_network(const NetworkConfig& n) {
+  std::vector<std::string> widths;
+  for (int w : n.hidden) widths.push_back(std::to_string(w));
+  return join(widths, "x") + " " + n.activation;
+}
+
+}  // namespace
+
+std::vector<Checkpoint> load_checkpoints(const std::filesystem::path& directory, bool all) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::is_directory(directory, ec)) throw InputError("--checkpoints " + directory.string() + ": not a directory");
+  std::vector<Checkpoint> found;
+  for (const auto& entry : fs::recursive_directory_iterator(directory)) {
+    const std::string name = entry.path().filename().string();
+    if (entry.is_regular_file() && name.rfind("after_", 0) == 0 && entry.path().extension() == ".nc") {
+      found.push_back(read_checkpoint(entry.path()));
+    }
+  }
+  if (found.empty()) throw InputError("--checkpoints " + directory.string() + ": holds no after_<task>.nc checkpoint");
+  auto key = [](const Checkpoint& c) { return std::make_tuple(c.method, c.lambda, c.seed, c.task_index); };
+  std::sort(found.begin(), found.end(), [&key](const Checkpoint& a, const Checkpoint& b) { return key(a) < key(b); });
+  if (all) return found;
+  std::vector<Checkpoint> last;
+  for (auto& c : found) {
+    if (!last.empty() && last.back().method == c.method && last.back().lambda == c.lambda &&
+        last.back().seed == c.seed) {
+      last.back() = std::move(c);
+    } else {
+      last.push_back(std::move(c));
+    }
+  }
+  return last;
+}
+
+std::vector<double> evaluate_checkpoint(const Checkpoint& checkpoint, const Config& config, const ExperimentData& data,
+                                        const std::string& origin) {
+  if (checkpoint.network.hidden != config.network.hidden ||
+      checkpoint.network.activation != config.network.activation) {
+    throw InputError(origin + ": checkpoint network " + describe_network(checkpoint.network) +
+                     " does not match the config's network " + describe_network(config.network));
+  }
+  PpoAgent agent(checkpoint.observation_size, checkpoint.network, config.ppo,
+                 static_cast<std::uint64_t>(checkpoint.seed));
+  agent.parameters() = checkpoint.parameters;
+  return evaluate_all(agent, data, config.env);
+}
+
+}  // namespace otec

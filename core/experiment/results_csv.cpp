@@ -1,0 +1,167 @@
+#include "core/experiment/results_csv.hpp"
+
+#include <map>
+
+#include "core/common/csv.hpp"
+#include "core/common/format.hpp"
+#include "core/common/text_table.hpp"
+#include "core/experiment/metrics.hpp"
+
+namespace otec {
+
+const char* const kRewardsHeader =
+    "method,lambda,seed,trained_through,task,avg_reward,oracle_reward,random_reward,normalized\n";
+
+namespace {
+
+CsvRow run_columns(const RunSpec& spec) {
+  CsvRow row;
+  row.add(spec.method).add(spec.lambda).add(spec.seed);
+  return row;
+}
+
+// Runs grouped by (method, λ) in run-matrix order; each group's runs are its seeds.
+std::vector<std::vector<const RunResult*>> by_method(const std::vector<RunResult>& runs) {
+  std::vector<std::vector<const RunResult*>> groups;
+  for (const auto& run : runs) {
+    if (groups.empty() || groups.back().front()->spec.method != run.spec.method ||
+        groups.back().front()->spec.lambda != run.spec.lambda) {
+      groups.emplace_back();
+    }
+    groups.back().push_back(&run);
+  }
+  return groups;
+}
+
+std::string method_label(const RunSpec& spec) {
+  return spec.method == "ppo" ? "PPO" : "PPO+EWC λ=" + format_double(spec.lambda);
+}
+
+}  // namespace
+
+void append_reward_rows(std::string& csv, const RunSpec& spec, const std::string& trained_through,
+                        const std::vector<double>& rewards, const ExperimentData& data) {
+  for (std::size_t k = 0; k < rewards.size(); ++k) {
+    CsvRow row = run_columns(spec);
+    row.add(trained_through)
+        .add(data.regimes[k].config.name)
+        .add(rewards[k])
+        .add(data.oracle_eval[k])
+        .add(data.random_eval[k])
+        .add(normalized_score(rewards[k], data.oracle_eval[k], data.random_eval[k]));
+    csv += row.text();
+    csv += '\n';
+  }
+}
+
+std::string rewards_csv(const std::vector<RunResult>& runs, const ExperimentData& data) {
+  std::string csv = kRewardsHeader;
+  for (const auto& run : runs) {
+    for (std::size_t j = 0; j < run.rewards.size(); ++j) {
+      append_reward_rows(csv, run.spec, data.regimes[run.tasks[j]].config.name, run.rewards[j], data);
+    }
+  }
+  return csv;
+}
+
+std::string forgetting_csv(const std::vector<RunResult>& runs, const ExperimentData& data, double sp_alpha) {
+  CsvTable csv({"method", "lambda", "seed", "task", "forgetting"});
+  for (const auto& run : runs) {
+    const RunMetrics m = compute_metrics(run.rewards, run.tasks, sp_alpha);
+    for (std::size_t j = 0; j < m.forgetting.size(); ++j) {
+      csv.add(run_columns(run.spec).add(data.regimes[run.tasks[j]].config.name).add(m.forgetting[j]));
+    }
+  }
+  return csv.text();
+}
+
+std::string stability_plasticity_csv(const std::vector<RunResult>& runs, double sp_alpha) {
+  CsvTable csv({"method", "lambda", "seed", "S", "P", "J_SP", "avg_final"});
+  for (const auto& run : runs) {
+    const RunMetrics m = compute_metrics(run.rewards, run.tasks, sp_alpha);
+    csv.add(run_columns(run.spec).add(m.stability).add(m.plasticity).add(m.j_sp).add(m.avg_final));
+  }
+  return csv.text();
+}
+
+std::string learning_curves_csv(const std::vector<RunResult>& runs, const ExperimentData& data) {
+  CsvTable csv({"method", "lambda", "seed", "training_task", "step", "eval_task", "avg_reward"});
+  for (const auto& run : runs) {
+    for (const auto& point : run.curve) {
+      for (std::size_t k = 0; k < point.rewards.size(); ++k) {
+        csv.add(run_columns(run.spec)
+                    .add(data.regimes[run.tasks[point.task]].config.name)
+                    .add(static_cast<int>(point.step))
+                    .add(data.regimes[k].config.name)
+                    .add(point.rewards[k]));
+      }
+    }
+  }
+  return csv.text();
+}
+
+std::string summary_csv(const std::vector<RunResult>& runs, const ExperimentData& data, double sp_alpha) {
+  CsvTable csv({"method", "lambda", "metric", "trained_through", "task", "mean", "std", "n"});
+  auto add = [&csv](const RunSpec& spec, const std::string& metric, const std::string& through, const std::string& task,
+                    const std::vector<double>& values) {
+    const Summary s = summarize(values);
+    csv.add(
+        CsvRow().add(spec.method).add(spec.lambda).add(metric).add(through).add(task).add(s.mean).add(s.std).add(s.n));
+  };
+  for (const auto& group : by_method(runs)) {
+    const RunResult& first = *group.front();
+    for (std::size_t j = 0; j < first.rewards.size(); ++j) {
+      const std::string through = data.regimes[first.tasks[j]].config.name;
+      for (std::size_t k = 0; k < first.rewards[j].size(); ++k) {
+        std::vector<double> reward, normalized;
+        for (const RunResult* run : group) {
+          reward.push_back(run->rewards[j][k]);
+          normalized.push_back(normalized_score(run->rewards[j][k], data.oracle_eval[k], data.random_eval[k]));
+        }
+        add(first.spec, "avg_reward", through, data.regimes[k].config.name, reward);
+        add(first.spec, "normalized", through, data.regimes[k].config.name, normalized);
+      }
+    }
+    std::vector<RunMetrics> metrics;
+    for (const RunResult* run : group) metrics.push_back(compute_metrics(run->rewards, run->tasks, sp_alpha));
+    for (std::size_t j = 0; j < metrics.front().forgetting.size(); ++j) {
+      std::vector<double> values;
+      for (const auto& m : metrics) values.push_back(m.forgetting[j]);
+      add(first.spec, "forgetting", "", data.regimes[first.tasks[j]].config.name, values);
+    }
+    const std::pair<const char*, double RunMetrics::*> scalars[] = {{"S", &RunMetrics::stability},
+                                                                    {"P", &RunMetrics::plasticity},
+                                                                    {"J_SP", &RunMetrics::j_sp},
+                                                                    {"avg_final", &RunMetrics::avg_final},
+                                                                    {"mean_forgetting", &RunMetrics::mean_forgetting}};
+    for (const auto& [name, member] : scalars) {
+      std::vector<double> values;
+      for (const auto& m : metrics) values.push_back(m.*member);
+      add(first.spec, name, "", "", values);
+    }
+  }
+  return csv.text();
+}
+
+std::string final_reward_table(const std::vector<RunResult>& runs, const ExperimentData& data) {
+  const auto groups = by_method(runs);
+  std::vector<std::string> header = {"task", "oracle", "random"};
+  for (const auto& group : groups) {
+    header.push_back(method_label(group.front()->spec) + " (n=" + std::to_string(group.size()) + ")");
+  }
+  TextTable table(header);
+  for (std::size_t k = 0; k < data.regimes.size(); ++k) {
+    std::vector<std::string> row = {data.regimes[k].config.name, format_fixed(data.oracle_eval[k], 4),
+                                    format_fixed(data.random_eval[k], 4)};
+    for (const auto& group : groups) {
+      std::vector<double> values;
+      for (const RunResult* run : group) values.push_back(run->rewards.back()[k]);
+      const Summary s = summarize(values);
+      row.push_back(format_fixed(s.mean, 4) + " ± " + format_fixed(s.std, 4));
+    }
+    table.add_row(row);
+  }
+  return table.render();
+}
+
+}  // namespace otec

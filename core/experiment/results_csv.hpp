@@ -1,0 +1,25 @@
+#pragma once
+// The tidy CSVs of DESIGN §7, one row per observation, from the runs' results.
+#include <string>
+#include <vector>
+
+#include "core/experiment/protocol.hpp"
+
+namespace otec {
+
+std::string rewards_csv(const std::vector<RunResult>& runs, const ExperimentData& data);
+std::string forgetting_csv(const std::vector<RunResult>& runs, const ExperimentData& data, double sp_alpha);
+std::string stability_plasticity_csv(const std::vector<RunResult>& runs, double sp_alpha);
+std::string learning_curves_csv(const std::vector<RunResult>& runs, const ExperimentData& data);
+// mean, std (n − 1) and n over seeds, per method × λ × metric (× trained_through × task).
+std::string summary_csv(const std::vector<RunResult>& runs, const ExperimentData& data, double sp_alpha);
+
+// Table IV analogue: final reward per regime, mean ± std over seeds per method × λ.
+std::string final_reward_table(const std::vector<RunResult>& runs, const ExperimentData& data);
+
+// The rows of rewards.csv for one evaluation (used by `eval` too).
+void append_reward_rows(std::string& csv, const RunSpec& spec, const std::string& trained_through,
+                        const std::vector<double>& rewards, const ExperimentData& data);
+extern const char* const kRewardsHeader;
+
+}  // namespace otec

@@ -1,0 +1,56 @@
+#include "core/experiment/sweep.hpp"
+
+#include <atomic>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include "core/cl/ewc.hpp"
+
+namespace otec {
+
+std::vector<RunSpec> run_matrix(const std::vector<std::string>& methods, const std::vector<double>& lambdas,
+                                const std::vector<int>& seeds) {
+  std::vector<RunSpec> specs;
+  for (const auto& method : methods) {
+    const std::vector<double> method_lambdas = method == "ppo" ? std::vector<double>{0.0} : lambdas;
+    for (double lambda : method_lambdas) {
+      for (int seed : seeds) specs.push_back({method, lambda, seed});
+    }
+  }
+  return specs;
+}
+
+std::unique_ptr<Regularizer> make_regularizer(const RunSpec& spec, const Config& config) {
+  if (spec.method == "ppo_ewc") return std::make_unique<Ewc>(spec.lambda, config.ewc);
+  return nullptr;
+}
+
+std::vector<RunResult> run_sweep(const Config& config, const ExperimentData& data, const std::vector<RunSpec>& specs,
+                                 const std::vector<std::size_t>& tasks, int threads, const RunObserver& observer) {
+  std::vector<RunResult> results(specs.size());
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  auto worker = [&] {
+    for (std::size_t i = next++; i < specs.size(); i = next++) {
+      try {
+        const auto regularizer = make_regularizer(specs[i], config);
+        results[i] = run_protocol(config, data, specs[i], tasks, regularizer.get(), observer);
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(failure_mutex);
+        if (!failure) failure = std::current_exception();
+        next = specs.size();  // stop handing out runs
+      }
+    }
+  };
+  const auto count = static_cast<std::size_t>(std::max(1, std::min<int>(threads, static_cast<int>(specs.size()))));
+  std::vector<std::thread> pool;
+  for (std::size_t t = 1; t < count; ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& thread : pool) thread.join();
+  if (failure) std::rethrow_exception(failure);
+  return results;
+}
+
+}  // namespace otec

@@ -1,0 +1,24 @@
+#pragma once
+// The run matrix (methods × λ × seeds) and its execution on a pool of threads. Each run is
+// single-threaded and writes only its own result slot, so the results — and every CSV made
+// from them — are the same whatever the thread count.
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "core/experiment/protocol.hpp"
+
+namespace otec {
+
+// PPO once per seed (λ = 0); ppo_ewc once per λ per seed. Order: method, λ, seed.
+std::vector<RunSpec> run_matrix(const std::vector<std::string>& methods, const std::vector<double>& lambdas,
+                                const std::vector<int>& seeds);
+
+// The regularizer a method needs (nullptr for plain PPO).
+std::unique_ptr<Regularizer> make_regularizer(const RunSpec& spec, const Config& config);
+
+// Runs every spec on all tasks; `observer` may be called from several threads at once.
+std::vector<RunResult> run_sweep(const Config& config, const ExperimentData& data, const std::vector<RunSpec>& specs,
+                                 const std::vector<std::size_t>& tasks, int threads, const RunObserver& observer);
+
+}  // namespace otec
