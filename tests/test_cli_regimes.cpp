@@ -38,11 +38,15 @@ TEST_CASE("regimes prints the Table III analogue and writes regimes.csv and the 
   CHECK(r.out.find("T1") != std::string::npos);
   CHECK(r.out.find("28.55") != std::string::npos);
   CHECK(r.out.find("23.57") != std::string::npos);
+  CHECK(r.out.find("oracle eval") != std::string::npos);
+  CHECK(r.out.find("0.5061") != std::string::npos);  // T1's eval-split oracle
   std::ifstream csv(dir.file("out/regimes.csv"));
   std::string header, first;
   std::getline(csv, header);
   std::getline(csv, first);
-  CHECK(header == "regime,description,n_train,n_eval,mu_sst,sigma_sst,min_sst,max_sst,dt_hat_mean");
+  CHECK(header ==
+        "regime,description,n_train,n_eval,mu_sst,sigma_sst,min_sst,max_sst,dt_hat_mean,oracle_train,oracle_eval,"
+        "random_eval");
   CHECK(first.rfind("T1,High-temperature stable (dry-season peak),2124,532,28.5", 0) == 0);
   std::ifstream features(dir.file("f/features.csv"));
   std::getline(features, header);

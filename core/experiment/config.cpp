@@ -101,8 +101,18 @@ void validate_learning(const Config& c, const Checker& check) {
   const ExperimentConfig& e = c.experiment;
   check.require(e.timesteps_per_task > 0, "experiment.timesteps_per_task", "must be positive");
   check.require(!e.seeds.empty(), "experiment.seeds", "must list at least one seed");
-  for (int s : e.seeds)
+  for (int s : e.seeds) {
     check.require(s >= 0, "experiment.seeds", "seeds must not be negative, got " + std::to_string(s));
+  }
+  check.require(!e.methods.empty(), "experiment.methods", "must list at least one method");
+  for (const auto& m : e.methods) {
+    check.require(m == "ppo" || m == "ppo_ewc", "experiment.methods", "unknown method '" + m + "' (ppo, ppo_ewc)");
+  }
+  check.require(!e.lambda.empty(), "experiment.lambda", "must list at least one value");
+  for (double l : e.lambda) check.require(l >= 0, "experiment.lambda", "must not be negative, got " + format_double(l));
+  check.require(e.eval_interval >= 0, "experiment.eval_interval", "must not be negative");
+  check.require(e.sp_alpha >= 0 && e.sp_alpha <= 1, "experiment.sp_alpha", "must lie in [0, 1]");
+  check.require(c.ewc.online_decay >= 0 && c.ewc.online_decay <= 1, "ewc.online_decay", "must lie in [0, 1]");
 }
 
 }  // namespace

@@ -1,0 +1,94 @@
+// Checkpoints: write → read gives back every field; evaluating the read one gives the same
+// rewards; another format version or a damaged file fails cleanly.
+#include <catch2/catch.hpp>
+#include <cstring>
+
+#include "core/common/errors.hpp"
+#include "core/experiment/checkpoint_eval.hpp"
+#include "core/experiment/sweep.hpp"
+#include "tests/synthetic_netcdf.hpp"
+
+using namespace otec;
+using otec::test::TempDir;
+
+TEST_CASE("checkpoint write → read → evaluate is identical", "[experiment][checkpoint]") {
+  TempDir dir;
+  const Config config = load_config(std::string(OTEC_SOURCE_DIR) + "/configs/smoke.yaml", {"ewc.fisher=separate"});
+  const ExperimentData data = prepare_experiment(config);
+  std::vector<Checkpoint> written;
+  std::vector<std::vector<double>> rewards;
+  RunObserver observer;
+  const std::string yaml = resolved_config_yaml(config);
+  observer.task_done = [&](const TaskSnapshot& t) {
+    written.push_back(make_checkpoint(t, data, yaml));
+    rewards.push_back(t.rewards);
+  };
+  const RunSpec spec{"ppo_ewc", 300, 5};
+  const auto ewc = make_regularizer(spec, config);
+  run_protocol(config, data, spec, {0, 1, 2}, ewc.get(), observer);
+  REQUIRE(written.size() == 3);
+  CheckpointWriter writer(dir.path());
+  for (const auto& c : written) writer.write(c);
+
+  const Checkpoint& original = written[2];
+  const Checkpoint back = read_checkpoint(dir.path() / "ppo_ewc_l300_s5" / "after_T3.nc");
+  CHECK(back.method == "ppo_ewc");
+  CHECK(back.lambda == 300);
+  CHECK(back.seed == 5);
+  CHECK(back.task_index == 2);
+  CHECK(back.trained_through == "T3");
+  CHECK(back.network.hidden == original.network.hidden);
+  CHECK(back.parameters == original.parameters);
+  CHECK(back.adam_m == original.adam_m);
+  CHECK(back.adam_v == original.adam_v);
+  CHECK(back.adam_step == original.adam_step);
+  REQUIRE(back.anchors.size() == 3);  // separate: one per task
+  for (std::size_t a = 0; a < 3; ++a) {
+    CHECK(back.anchors[a].fisher == original.anchors[a].fisher);
+    CHECK(back.anchors[a].parameters == original.anchors[a].parameters);
+  }
+  CHECK(back.regime_names == std::vector<std::string>{"T1", "T2", "T3", "T4"});
+  CHECK(back.standardization[1].mean == data.regimes[1].standardization.mean);
+  CHECK(back.rng_action == original.rng_action);
+  CHECK(back.config_yaml == yaml);
+  CHECK(load_config_text(back.config_yaml, "stored").ppo.n_steps == config.ppo.n_steps);
+  CHECK(evaluate_checkpoint(back, config, data, "test") == rewards[2]);
+
+  const auto last = load_checkpoints(dir.path(), false);
+  REQUIRE(last.size() == 1);
+  CHECK(last[0].trained_through == "T3");
+  CHECK(load_checkpoints(dir.path(), true).size() == 3);
+}
+
+TEST_CASE("checkpoints of another format version, shape or a damaged file are input errors",
+          "[experiment][checkpoint]") {
+  TempDir dir;
+  const Config config = load_config(std::string(OTEC_SOURCE_DIR) + "/configs/smoke.yaml");
+  const ExperimentData data = prepare_experiment(config);
+  Checkpoint c;
+  RunObserver observer;
+  observer.task_done = [&](const TaskSnapshot& t) { c = make_checkpoint(t, data, "name: x\n"); };
+  run_protocol(config, data, {"ppo", 0, 1}, {0}, nullptr, observer);
+
+  c.format_version = 99;
+  write_checkpoint(dir.file("v99.nc"), c);
+  CHECK_THROWS_MATCHES(
+      read_checkpoint(dir.file("v99.nc")), InputError,
+      Catch::Message(dir.file("v99.nc") +
+                     ": checkpoint format version 99 is not supported (this otec-crl reads version 1)"));
+  c.format_version = kCheckpointFormatVersion;
+  write_checkpoint(dir.file("ok.nc"), c);
+  Config other = config;
+  other.network.hidden = {32};
+  CHECK_THROWS_WITH(evaluate_checkpoint(read_checkpoint(dir.file("ok.nc")), other, data, "ok.nc"),
+                    Catch::Contains("checkpoint network 16x16 relu does not match the config's network 32 relu"));
+  otec::test::write_text(dir.file("junk.nc"), "not a checkpoint");
+  CHECK_THROWS_AS(read_checkpoint(dir.file("junk.nc")), InputError);
+  otec::test::SyntheticSst sst;
+  sst.path = dir.file("sst.nc");
+  sst.lat = {0};
+  sst.lon = {0};
+  sst.time = {0};
+  otec::test::write_synthetic_sst(sst);
+  CHECK_THROWS_WITH(read_checkpoint(sst.path), Catch::Contains("not a readable otec-crl checkpoint"));
+}
