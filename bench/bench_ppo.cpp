@@ -2,6 +2,7 @@
 // the real T1 regime, one thread. Reports env steps per second and achieved GFLOP/s.
 #include <benchmark/benchmark.h>
 
+#include "core/cl/ewc.hpp"
 #include "core/experiment/protocol.hpp"
 
 namespace {
@@ -80,6 +81,36 @@ void BM_PpoTask(benchmark::State& state) {
   report(state, steps, flops);
 }
 BENCHMARK(BM_PpoTask)->Unit(benchmark::kMillisecond);
+
+// The second task (T2 after T1) as the protocol runs it, with `range(0)` = 0 for PPO and 1
+// for PPO+EWC (λ = 5000: penalty and its gradient in every minibatch, the Fisher at the
+// task's end). The ratio of the two is EWC's overhead.
+void BM_SecondTask(benchmark::State& state) {
+  const Config& config = paper_config();
+  const bool with_ewc = state.range(0) == 1;
+  PpoAgent first(4, config.network, config.ppo, 42);
+  OtecEnv t1(paper_data().train[0], config.env);
+  first.train_task(t1, config.experiment.timesteps_per_task, nullptr, [](long) {});
+  Ewc ewc(5000.0, config.ewc);
+  ewc.end_task({first.network(), first.parameters(), first.buffer().observations, first.fisher_rng()});
+  double steps = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    PpoAgent agent = first;
+    Ewc regularizer = ewc;
+    OtecEnv env(paper_data().train[1], config.env);
+    state.ResumeTiming();
+    long done = 0;
+    agent.train_task(env, config.experiment.timesteps_per_task, with_ewc ? &regularizer : nullptr,
+                     [&done](long n) { done = n; });
+    if (with_ewc)
+      regularizer.end_task({agent.network(), agent.parameters(), agent.buffer().observations, agent.fisher_rng()});
+    steps += static_cast<double>(done);
+  }
+  state.SetLabel(with_ewc ? "ppo_ewc" : "ppo");
+  state.counters["env_steps/s"] = benchmark::Counter(steps, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_SecondTask)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -8,7 +8,7 @@ target_compile_definitions(otec_tests PRIVATE OTEC_CRL_BIN="$<TARGET_FILE:otec-c
                                               OTEC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(otec_tests otec-crl)
 
-# The default set excludes tests tagged [long] (minutes of training); they are registered
-# under the ctest label `long`: ctest --test-dir build -L long
+# Tests tagged [long] (the paper-sized runs) get the ctest label `long`; scripts/test.sh skips
+# them (-LE long), ctest --test-dir build -L long runs them.
 catch_discover_tests(otec_tests TEST_SPEC "~[long]")
 catch_discover_tests(otec_tests TEST_SPEC "[long]" TEST_PREFIX "long:" PROPERTIES LABELS long)

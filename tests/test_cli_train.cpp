@@ -155,3 +155,28 @@ TEST_CASE("train and eval reject bad flags with status 2 and one line", "[cli][t
     CHECK(r.err.find(message) != std::string::npos);
   }
 }
+
+// The paper's full experiment (10 runs, ~10 s per thread count): run with `ctest -L long`.
+TEST_CASE("paper config: 1 and 2 threads give identical bytes, eval reproduces the final rows", "[long][cli][train]") {
+  TempDir dir;
+  const std::string paper = std::string(OTEC_SOURCE_DIR) + "/configs/paper.yaml";
+  const auto one = run_cli("-q train " + paper + " --threads 1 --out " + dir.file("one"));
+  INFO(one.err);
+  REQUIRE(one.status == 0);
+  const auto two = run_cli("-q train " + paper + " --threads 2 --out " + dir.file("two"));
+  REQUIRE(two.status == 0);
+  for (const char* file : kFiles) {
+    INFO(file);
+    CHECK(slurp(dir.path() / "one" / file) == slurp(dir.path() / "two" / file));
+  }
+  const auto rewards = lines(slurp(dir.path() / "one/rewards.csv"));
+  CHECK(rewards.size() == 1 + 2 * 5 * 4 * 4);
+  const auto ev = run_cli("-q eval --checkpoints " + dir.file("one/checkpoints") + " --out " + dir.file("ev"));
+  REQUIRE(ev.status == 0);
+  std::set<std::string> final_rows;
+  for (const auto& row : rewards) {
+    if (row.find(",T4,T") != std::string::npos) final_rows.insert(row);
+  }
+  const auto ev_rows = lines(slurp(dir.path() / "ev/rewards.csv"));
+  CHECK(std::set<std::string>(ev_rows.begin() + 1, ev_rows.end()) == final_rows);
+}

@@ -180,7 +180,7 @@ std::filesystem::path CheckpointWriter::write(const Checkpoint& c) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw RunError("cannot create " + dir.string() + ": " + ec.message());
-  const auto path = dir / ("after_" + c.trained_through + ".nc");
+  auto path = dir / ("after_" + c.trained_through + ".nc");
   write_checkpoint(path, c);
   return path;
 }

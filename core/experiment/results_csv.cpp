@@ -37,6 +37,15 @@ std::string method_label(const RunSpec& spec) {
   return spec.method == "ppo" ? "PPO" : "PPO+EWC λ=" + format_double(spec.lambda);
 }
 
+// value(item) for each item (one per seed of a group), in order.
+template <class Item, class Fn>
+std::vector<double> per_item(const std::vector<Item>& items, Fn value) {
+  std::vector<double> out;
+  out.reserve(items.size());
+  for (const auto& item : items) out.push_back(value(item));
+  return out;
+}
+
 }  // namespace
 
 void append_reward_rows(std::string& csv, const RunSpec& spec, const std::string& trained_through,
@@ -113,20 +122,18 @@ std::string summary_csv(const std::vector<RunResult>& runs, const ExperimentData
     for (std::size_t j = 0; j < first.rewards.size(); ++j) {
       const std::string through = data.regimes[first.tasks[j]].config.name;
       for (std::size_t k = 0; k < first.rewards[j].size(); ++k) {
-        std::vector<double> reward, normalized;
-        for (const RunResult* run : group) {
-          reward.push_back(run->rewards[j][k]);
-          normalized.push_back(normalized_score(run->rewards[j][k], data.oracle_eval[k], data.random_eval[k]));
-        }
+        const auto reward = per_item(group, [&](const RunResult* run) { return run->rewards[j][k]; });
+        const auto normalized =
+            per_item(reward, [&](double r) { return normalized_score(r, data.oracle_eval[k], data.random_eval[k]); });
         add(first.spec, "avg_reward", through, data.regimes[k].config.name, reward);
         add(first.spec, "normalized", through, data.regimes[k].config.name, normalized);
       }
     }
     std::vector<RunMetrics> metrics;
+    metrics.reserve(group.size());
     for (const RunResult* run : group) metrics.push_back(compute_metrics(run->rewards, run->tasks, sp_alpha));
     for (std::size_t j = 0; j < metrics.front().forgetting.size(); ++j) {
-      std::vector<double> values;
-      for (const auto& m : metrics) values.push_back(m.forgetting[j]);
+      const auto values = per_item(metrics, [&](const RunMetrics& m) { return m.forgetting[j]; });
       add(first.spec, "forgetting", "", data.regimes[first.tasks[j]].config.name, values);
     }
     const std::pair<const char*, double RunMetrics::*> scalars[] = {{"S", &RunMetrics::stability},
@@ -135,8 +142,7 @@ std::string summary_csv(const std::vector<RunResult>& runs, const ExperimentData
                                                                     {"avg_final", &RunMetrics::avg_final},
                                                                     {"mean_forgetting", &RunMetrics::mean_forgetting}};
     for (const auto& [name, member] : scalars) {
-      std::vector<double> values;
-      for (const auto& m : metrics) values.push_back(m.*member);
+      const auto values = per_item(metrics, [&](const RunMetrics& m) { return m.*member; });
       add(first.spec, name, "", "", values);
     }
   }
@@ -154,9 +160,7 @@ std::string final_reward_table(const std::vector<RunResult>& runs, const Experim
     std::vector<std::string> row = {data.regimes[k].config.name, format_fixed(data.oracle_eval[k], 4),
                                     format_fixed(data.random_eval[k], 4)};
     for (const auto& group : groups) {
-      std::vector<double> values;
-      for (const RunResult* run : group) values.push_back(run->rewards.back()[k]);
-      const Summary s = summarize(values);
+      const Summary s = summarize(per_item(group, [&](const RunResult* run) { return run->rewards.back()[k]; }));
       row.push_back(format_fixed(s.mean, 4) + " ± " + format_fixed(s.std, 4));
     }
     table.add_row(row);
