@@ -24,5 +24,8 @@ Command add_regimes_command(CLI::App& app);
 Command add_config_command(CLI::App& app);
 Command add_train_command(CLI::App& app);
 Command add_eval_command(CLI::App& app);
+Command add_ablate_command(CLI::App& app);
+Command add_merge_command(CLI::App& app);
+Command add_report_command(CLI::App& app);
 
 }  // namespace otec::app

@@ -33,6 +33,9 @@ int run(int argc, char** argv) {
   commands.push_back(otec::app::add_regimes_command(app));
   commands.push_back(otec::app::add_train_command(app));
   commands.push_back(otec::app::add_eval_command(app));
+  commands.push_back(otec::app::add_ablate_command(app));
+  commands.push_back(otec::app::add_merge_command(app));
+  commands.push_back(otec::app::add_report_command(app));
   commands.push_back(otec::app::add_config_command(app));
 
   try {

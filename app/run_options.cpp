@@ -74,13 +74,29 @@ std::vector<double> parse_lambdas(const std::string& text) {
   return out;
 }
 
+Shard parse_shard(const std::string& text) {
+  const std::string usage = "--shard " + text + ": expected K/N with 1 <= K <= N, like 1/4";
+  const auto slash = text.find('/');
+  Shard shard;
+  if (slash == std::string::npos || !parse_int(text.substr(0, slash), shard.index) ||
+      !parse_int(text.substr(slash + 1), shard.count) || shard.count < 1 || shard.index < 1 ||
+      shard.index > shard.count) {
+    throw InputError(usage);
+  }
+  return shard;
+}
+
 void add_run_selection_options(CLI::App& sub, RunSelection& selection, bool with_methods) {
   if (with_methods)
     sub.add_option("--methods", selection.methods, "methods: ppo,ppo_ewc (default: experiment.methods)");
-  sub.add_option("--lambda", selection.lambdas, "EWC strengths, e.g. 0,1000,5000 (default: experiment.lambda)");
+  sub.add_option("--lambda", selection.lambdas,
+                 with_methods ? "EWC strengths, e.g. 0,1000,5000 (default: experiment.lambda)"
+                              : "EWC strengths to sweep, e.g. 0,1000,5000,10000 (default: experiment.ablation_lambda)");
   sub.add_option("--seeds", selection.seeds, "seeds: a range 42-46 or a list 42,43 (default: experiment.seeds)");
   sub.add_option("--threads", selection.threads, "runs in parallel (default: all cores)")
       ->check(CLI::PositiveNumber.description(" >= 1"));
+  sub.add_option("--shard", selection.shard,
+                 "K/N: run only the K-th of N stable slices of the run matrix (merge the outputs with `merge`)");
 }
 
 void apply_run_selection(const RunSelection& selection, Config& config) {

@@ -20,7 +20,23 @@ std::vector<std::string> split_list(const std::string& text);
 struct RunSelection {
   std::string methods, lambdas, seeds;  // empty: the config's experiment section
   int threads = 0;                      // 0: all cores
+  std::string shard;                    // "K/N": only the K-th of N slices of the run matrix
 };
+
+// A stable slice of the run matrix: run i (in run-matrix order) belongs to shard i mod N + 1.
+struct Shard {
+  int index = 1, count = 1;
+};
+// "2/4" → {2, 4}; throws InputError naming --shard.
+Shard parse_shard(const std::string& text);
+template <class T>
+std::vector<T> select_shard(const std::vector<T>& runs, const Shard& shard) {
+  std::vector<T> out;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    if (static_cast<int>(i % static_cast<std::size_t>(shard.count)) == shard.index - 1) out.push_back(runs[i]);
+  }
+  return out;
+}
 
 void add_run_selection_options(CLI::App& sub, RunSelection& selection, bool with_methods);
 // Writes the flags into the config's experiment section, so config.resolved.yaml says what ran.

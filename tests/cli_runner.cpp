@@ -9,28 +9,28 @@
 #include "tests/synthetic_netcdf.hpp"
 
 namespace otec::test {
-namespace {
-
-std::string slurp(const std::string& path) {
+std::string slurp(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
 }
 
-}  // namespace
-
-std::vector<std::string> CliResult::err_lines() const {
-  std::vector<std::string> lines;
-  std::stringstream in(err);
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
 }
 
-CliResult run_cli(const std::string& args) {
+std::vector<std::string> CliResult::err_lines() const { return lines(err); }
+
+CliResult run_cli(const std::string& args) { return run_shell(std::string(OTEC_CRL_BIN) + " " + args); }
+
+CliResult run_shell(const std::string& command_line) {
   TempDir capture;
   const std::string out = capture.file("out"), err = capture.file("err");
-  const std::string command = std::string(OTEC_CRL_BIN) + " " + args + " > " + out + " 2> " + err + " < /dev/null";
+  const std::string command = "(" + command_line + ") > " + out + " 2> " + err + " < /dev/null";
   const int raw = std::system(command.c_str());
   CliResult r;
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);

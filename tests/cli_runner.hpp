@@ -1,5 +1,6 @@
 #pragma once
 // Runs the otec-crl binary as a user would and captures exit status, stdout and stderr.
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -14,5 +15,11 @@ struct CliResult {
 
 // `args` is appended to the binary's path as shell words (quote them yourself).
 CliResult run_cli(const std::string& args);
+// A shell command line (sh -c), e.g. a script of scripts/.
+CliResult run_shell(const std::string& command_line);
+
+// A whole file as bytes ("" if it cannot be read), and text split into lines.
+std::string slurp(const std::filesystem::path& path);
+std::vector<std::string> lines(const std::string& text);
 
 }  // namespace otec::test

@@ -9,7 +9,9 @@
 #include "tests/cli_runner.hpp"
 #include "tests/synthetic_netcdf.hpp"
 
+using otec::test::lines;
 using otec::test::run_cli;
+using otec::test::slurp;
 using otec::test::TempDir;
 
 namespace {
@@ -17,20 +19,6 @@ namespace {
 const std::string kSmoke = std::string(OTEC_SOURCE_DIR) + "/configs/smoke.yaml";
 const char* const kFiles[] = {"config.resolved.yaml",     "regimes.csv",         "rewards.csv", "forgetting.csv",
                               "stability_plasticity.csv", "learning_curves.csv", "summary.csv"};
-
-std::string slurp(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::vector<std::string> lines(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream in(text);
-  for (std::string line; std::getline(in, line);) out.push_back(line);
-  return out;
-}
 
 }  // namespace
 

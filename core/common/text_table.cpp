@@ -46,4 +46,25 @@ std::string TextTable::render() const {
   return out;
 }
 
+std::string TextTable::markdown() const {
+  auto line = [](const std::vector<std::string>& cells) {
+    std::string out = "|";
+    for (const auto& cell : cells) {
+      out += ' ';
+      for (char c : cell) {
+        if (c == '|') out += '\\';
+        out += c;
+      }
+      out += " |";
+    }
+    return out + "\n";
+  };
+  std::string out = line(header_);
+  out += "|";
+  for (std::size_t c = 0; c < header_.size(); ++c) out += "---|";
+  out += "\n";
+  for (const auto& row : rows_) out += line(row);
+  return out;
+}
+
 }  // namespace otec

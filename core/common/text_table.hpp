@@ -1,5 +1,5 @@
 #pragma once
-// A plain-text table for the terminal: columns padded to their widest cell.
+// A table for the terminal (columns padded to their widest cell) or as GitHub Markdown.
 #include <string>
 #include <vector>
 
@@ -10,6 +10,7 @@ class TextTable {
   explicit TextTable(std::vector<std::string> header) : header_(std::move(header)) {}
   void add_row(std::vector<std::string> row) { rows_.push_back(std::move(row)); }
   std::string render() const;
+  std::string markdown() const;  // `|` in cells is escaped
 
  private:
   std::vector<std::string> header_;

@@ -110,6 +110,10 @@ void validate_learning(const Config& c, const Checker& check) {
   }
   check.require(!e.lambda.empty(), "experiment.lambda", "must list at least one value");
   for (double l : e.lambda) check.require(l >= 0, "experiment.lambda", "must not be negative, got " + format_double(l));
+  check.require(!e.ablation_lambda.empty(), "experiment.ablation_lambda", "must list at least one value");
+  for (double l : e.ablation_lambda) {
+    check.require(l >= 0, "experiment.ablation_lambda", "must not be negative, got " + format_double(l));
+  }
   check.require(e.eval_interval >= 0, "experiment.eval_interval", "must not be negative");
   check.require(e.sp_alpha >= 0 && e.sp_alpha <= 1, "experiment.sp_alpha", "must lie in [0, 1]");
   check.require(c.ewc.online_decay >= 0 && c.ewc.online_decay <= 1, "ewc.online_decay", "must lie in [0, 1]");

@@ -12,9 +12,10 @@ struct ExperimentConfig {
   int timesteps_per_task = 3000;                  // N: whole rollouts until ≥ N steps per task
   std::vector<int> seeds = {42, 43, 44, 45, 46};  // one run per seed (init, action noise, minibatch order)
   std::vector<std::string> methods = {"ppo", "ppo_ewc"};
-  std::vector<double> lambda = {5000.0};  // EWC strength(s) λ (Eq. 12)
-  int eval_interval = 0;                  // env steps between learning-curve evaluations; 0 = ppo.n_steps
-  double sp_alpha = 0.5;                  // α of J_SP = α·S + (1 − α)·P (Eq. 14)
+  std::vector<double> lambda = {5000.0};                                 // EWC strength(s) λ (Eq. 12)
+  std::vector<double> ablation_lambda = {0.0, 1000.0, 5000.0, 10000.0};  // λ values of `ablate` (Table V)
+  int eval_interval = 0;  // env steps between learning-curve evaluations; 0 = ppo.n_steps
+  double sp_alpha = 0.5;  // α of J_SP = α·S + (1 − α)·P (Eq. 14)
 };
 
 inline void describe(ConfigVisitor& v, ExperimentConfig& c) {
@@ -22,6 +23,7 @@ inline void describe(ConfigVisitor& v, ExperimentConfig& c) {
   v.field({"seeds", &c.seeds, "seeds of the runs (init, action noise, minibatch order)"});
   v.field({"methods", &c.methods, "methods to run: ppo, ppo_ewc"});
   v.field({"lambda", &c.lambda, "EWC strength λ, one run set per value (Eq. 12)"});
+  v.field({"ablation_lambda", &c.ablation_lambda, "λ values `ablate` sweeps with ppo_ewc (Table V)"});
   v.field({"eval_interval", &c.eval_interval, "env steps between learning-curve evaluations; 0 = every rollout"});
   v.field({"sp_alpha", &c.sp_alpha, "α of J_SP = α·S + (1 − α)·P (Eq. 14)"});
 }

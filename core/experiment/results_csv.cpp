@@ -141,9 +141,9 @@ std::string summary_csv(const std::vector<RunResult>& runs, const ExperimentData
                                                                     {"J_SP", &RunMetrics::j_sp},
                                                                     {"avg_final", &RunMetrics::avg_final},
                                                                     {"mean_forgetting", &RunMetrics::mean_forgetting}};
-    for (const auto& [name, member] : scalars) {
-      const auto values = per_item(metrics, [&](const RunMetrics& m) { return m.*member; });
-      add(first.spec, name, "", "", values);
+    for (const auto& scalar : scalars) {
+      const auto member = scalar.second;  // a named copy: lambdas may not capture structured bindings in clang 14
+      add(first.spec, scalar.first, "", "", per_item(metrics, [member](const RunMetrics& m) { return m.*member; }));
     }
   }
   return csv.text();
@@ -164,6 +164,23 @@ std::string final_reward_table(const std::vector<RunResult>& runs, const Experim
       row.push_back(format_fixed(s.mean, 4) + " ± " + format_fixed(s.std, 4));
     }
     table.add_row(row);
+  }
+  return table.render();
+}
+
+std::string ablation_table(const std::vector<RunResult>& runs, double sp_alpha) {
+  TextTable table({"method", "λ", "S (stability)", "P (plasticity)", "J_SP", "n"});
+  for (const auto& group : by_method(runs)) {
+    std::vector<RunMetrics> metrics;
+    metrics.reserve(group.size());
+    for (const RunResult* run : group) metrics.push_back(compute_metrics(run->rewards, run->tasks, sp_alpha));
+    const auto show = [&](double RunMetrics::*member) {
+      const Summary s = summarize(per_item(metrics, [&](const RunMetrics& m) { return m.*member; }));
+      return format_fixed(s.mean, 4) + " ± " + format_fixed(s.std, 4);
+    };
+    const RunSpec& spec = group.front()->spec;
+    table.add_row({spec.method == "ppo" ? "PPO" : "PPO+EWC", format_double(spec.lambda), show(&RunMetrics::stability),
+                   show(&RunMetrics::plasticity), show(&RunMetrics::j_sp), std::to_string(group.size())});
   }
   return table.render();
 }

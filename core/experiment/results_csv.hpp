@@ -17,6 +17,8 @@ std::string summary_csv(const std::vector<RunResult>& runs, const ExperimentData
 // Table IV analogue: final reward per regime, mean ± std over seeds per method × λ.
 std::string final_reward_table(const std::vector<RunResult>& runs, const ExperimentData& data);
 
+// Table V analogue: per (method, λ) group, S and P (mean ± std, n) and mean J_SP.
+std::string ablation_table(const std::vector<RunResult>& runs, double sp_alpha);
 // The rows of rewards.csv for one evaluation (used by `eval` too).
 void append_reward_rows(std::string& csv, const RunSpec& spec, const std::string& trained_through,
                         const std::vector<double>& rewards, const ExperimentData& data);

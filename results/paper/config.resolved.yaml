@@ -86,5 +86,6 @@ experiment:
   seeds: [42, 43, 44, 45, 46]
   methods: [ppo, ppo_ewc]
   lambda: [5000]
+  ablation_lambda: [0, 1000, 5000, 10000]
   eval_interval: 0
   sp_alpha: 0.5

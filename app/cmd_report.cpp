@@ -1,0 +1,49 @@
+// `otec-crl report DIR`: report.md (Tables III–VII ours beside the paper's) from the CSVs
+// of `train` (DIR) and `ablate` (DIR/ablation by default); `--table N` prints one table.
+#include <spdlog/spdlog.h>
+
+#include <iostream>
+
+#include "app/command.hpp"
+#include "core/common/atomic_file.hpp"
+#include "core/experiment/report.hpp"
+
+namespace otec::app {
+namespace {
+
+struct ReportOptions {
+  std::string results;
+  std::string ablation;
+  std::string out;
+  int table = 0;
+};
+
+int run_report(const ReportOptions& options) {
+  namespace fs = std::filesystem;
+  ReportInput input{load_results(options.results), std::nullopt};
+  const fs::path ablation =
+      options.ablation.empty() ? fs::path(options.results) / "ablation" : fs::path(options.ablation);
+  if (!options.ablation.empty() || fs::exists(ablation / "rewards.csv")) input.ablation = load_results(ablation);
+  if (options.table != 0) {
+    std::cout << report_table(input, options.table);
+    return 0;
+  }
+  const fs::path out = options.out.empty() ? fs::path(options.results) / "report.md" : fs::path(options.out);
+  write_file_atomically(out, report_markdown(input));
+  spdlog::info("wrote {}", out.string());
+  return 0;
+}
+
+}  // namespace
+
+Command add_report_command(CLI::App& app) {
+  auto options = std::make_shared<ReportOptions>();
+  CLI::App* sub = app.add_subcommand("report", "Tables III-VII of the paper, ours beside the published, as Markdown");
+  sub->add_option("results", options->results, "a train output directory (e.g. results/paper)")->required();
+  sub->add_option("--ablation", options->ablation, "an ablate output directory (default: RESULTS/ablation if present)");
+  sub->add_option("--out", options->out, "where to write the report (default: RESULTS/report.md)");
+  sub->add_option("--table", options->table, "print only this table (3-7) to stdout")->check(CLI::Range(3, 7));
+  return {sub, [options] { return run_report(*options); }};
+}
+
+}  // namespace otec::app

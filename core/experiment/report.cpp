@@ -1,0 +1,271 @@
+#include "core/experiment/report.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "core/common/errors.hpp"
+#include "core/common/format.hpp"
+#include "core/common/text_table.hpp"
+#include "core/experiment/metrics.hpp"
+#include "core/experiment/paper_reference.hpp"
+
+namespace otec {
+namespace {
+
+const std::string kDash = "—";
+
+// The runs of one (method, λ) over its seeds.
+struct Group {
+  std::string label;
+  double lambda = 0.0;
+  std::vector<const RunResult*> runs;
+  std::vector<RunMetrics> metrics;
+  bool empty() const { return runs.empty(); }
+};
+
+Group make_group(const ResultSet& set, const std::string& method, std::optional<double> lambda) {
+  Group g;
+  for (const auto& run : set.runs) {
+    if (run.spec.method != method || (lambda && run.spec.lambda != *lambda)) continue;
+    if (!g.runs.empty() && run.spec.lambda != g.lambda) continue;  // the first λ found, when none is asked
+    g.lambda = run.spec.lambda;
+    g.runs.push_back(&run);
+    g.metrics.push_back(compute_metrics(run.rewards, run.tasks, set.config.experiment.sp_alpha));
+  }
+  g.label = method == "ppo" ? "PPO" : "PPO+EWC (λ = " + format_double(g.lambda) + ")";
+  return g;
+}
+
+// PPO+EWC at the paper's λ if it ran, else the first λ that did.
+Group proposed_group(const ResultSet& set) {
+  Group g = make_group(set, "ppo_ewc", paper::kEwcLambda);
+  return g.empty() ? make_group(set, "ppo_ewc", std::nullopt) : g;
+}
+
+template <class Fn>
+std::vector<double> per_run(const Group& g, Fn value) {
+  std::vector<double> out;
+  out.reserve(g.runs.size());
+  for (std::size_t i = 0; i < g.runs.size(); ++i) out.push_back(value(*g.runs[i], g.metrics[i]));
+  return out;
+}
+
+std::string fixed(double value, int decimals = 4) { return std::isnan(value) ? kDash : format_fixed(value, decimals); }
+
+std::string mean_std(const std::vector<double>& values, int decimals = 4) {
+  if (values.empty()) return kDash;
+  const Summary s = summarize(values);
+  return format_fixed(s.mean, decimals) + " ± " + format_fixed(s.std, decimals);
+}
+
+std::string mean_std(const paper::MeanStd& v) {
+  return std::isnan(v.mean) ? kDash : format_fixed(v.mean, 4) + " ± " + format_fixed(v.std, 3);
+}
+
+std::string p_value(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.size() < 2 || b.size() < 2) return kDash;
+  const double p = welch_t_test_p(a, b);
+  if (std::isnan(p)) return "n/a";
+  return p < 1e-4 ? "< 0.0001" : format_fixed(p, 4);
+}
+
+// The paper's value for regime k when our regime k carries the paper's name T<k+1>.
+template <class Array>
+std::optional<typename Array::value_type> paper_at(const Array& values, const ResultSet& set, std::size_t k) {
+  if (k >= values.size() || set.regimes[k].name != "T" + std::to_string(k + 1)) return std::nullopt;
+  return values[k];
+}
+
+// "R_T1" / "R_T4": the regimes S and P are measured on (first and last task of the runs).
+std::pair<std::string, std::string> sp_names(const ResultSet& set) {
+  if (set.runs.empty()) return {"R_first", "R_last"};
+  const auto& tasks = set.runs.front().tasks;
+  return {"R_" + set.regimes[tasks.front()].name, "R_" + set.regimes[tasks.back()].name};
+}
+
+std::string n_of(const Group& g) { return g.empty() ? kDash : std::to_string(g.runs.size()); }
+
+std::string table3(const ResultSet& set) {
+  TextTable t({"regime", "description", "samples (train/eval)", "μSST °C", "paper μSST", "σSST °C", "paper σSST",
+               "oracle (eval)", "random (eval)"});
+  for (std::size_t k = 0; k < set.regimes.size(); ++k) {
+    const RegimeRow& r = set.regimes[k];
+    const auto mu = paper_at(paper::kMuSst, set, k);
+    const auto sigma = paper_at(paper::kSigmaSst, set, k);
+    t.add_row({r.name, r.description, std::to_string(r.n_train) + " / " + std::to_string(r.n_eval),
+               format_fixed(r.mu_sst, 2), mu ? format_fixed(*mu, 1) : kDash, format_fixed(r.sigma_sst, 2),
+               sigma ? format_fixed(*sigma, 1) : kDash, format_fixed(r.oracle_eval, 4),
+               format_fixed(r.random_eval, 4)});
+  }
+  return "### Table III — SST regime characteristics\n\n"
+         "μSST and σSST over every valid SST cell of the regime; the oracle and random references are the mean "
+         "reward per step of the optimal and of uniformly random controls on the eval split.\n\n" +
+         t.markdown();
+}
+
+std::string table4(const ResultSet& set) {
+  const Group ppo = make_group(set, "ppo", std::nullopt);
+  const Group ewc = proposed_group(set);
+  TextTable t({"task", "oracle", "random", "PPO (ours)", "PPO normalized", "PPO (paper)", ewc.label + " (ours)",
+               "PPO+EWC normalized", "PPO+EWC λ = 5000 (paper)", "Welch p"});
+  for (std::size_t k = 0; k < set.regimes.size(); ++k) {
+    const double oracle = set.reference.oracle_eval[k], random = set.reference.random_eval[k];
+    const auto reward = [k](const RunResult& r, const RunMetrics&) { return r.rewards.back()[k]; };
+    const auto normalized = [&](const RunResult& r, const RunMetrics&) {
+      return normalized_score(r.rewards.back()[k], oracle, random);
+    };
+    const auto paper_ppo = paper_at(paper::kPpoReward, set, k);
+    const auto paper_ewc = paper_at(paper::kEwcReward, set, k);
+    t.add_row({set.regimes[k].name, format_fixed(oracle, 4), format_fixed(random, 4), mean_std(per_run(ppo, reward)),
+               mean_std(per_run(ppo, normalized), 3), paper_ppo ? mean_std(*paper_ppo) : kDash,
+               mean_std(per_run(ewc, reward)), mean_std(per_run(ewc, normalized), 3),
+               paper_ewc ? mean_std(*paper_ewc) : kDash, p_value(per_run(ppo, reward), per_run(ewc, reward))});
+  }
+  return "### Table IV — average reward per step after sequential training (mean ± std over seeds, n = " + n_of(ppo) +
+         " / " + n_of(ewc) +
+         ")\n\n"
+         "Deterministic policy on each regime's eval split after the last task (Eq. 15). Normalized = (R − "
+         "R_random) / (R_oracle − R_random): 0 is random control, 1 the oracle. Welch p: two-sided Welch t-test, "
+         "PPO vs PPO+EWC over seeds.\n\n" +
+         t.markdown();
+}
+
+std::string table5(const std::optional<ResultSet>& ablation) {
+  std::string head = "### Table V — ablation of the EWC strength λ\n\n";
+  if (!ablation) return head + "No ablation results: run `otec-crl ablate` (scripts/reproduce_paper.sh does).\n";
+  const ResultSet& set = *ablation;
+  std::vector<double> lambdas;
+  for (const auto& run : set.runs) {
+    if (run.spec.method == "ppo_ewc" && (lambdas.empty() || lambdas.back() != run.spec.lambda))
+      lambdas.push_back(run.spec.lambda);
+  }
+  const auto [s_name, p_name] = sp_names(set);
+  TextTable t({"λ", "S = " + s_name + " (ours)", "S = R_T1 (paper)", "P = " + p_name + " (ours)", "P = R_T4 (paper)",
+               "J_SP (ours)", "n"});
+  for (double lambda : lambdas) {
+    const Group g = make_group(set, "ppo_ewc", lambda);
+    double paper_s = paper::kNone, paper_p = paper::kNone;
+    for (const auto& row : paper::kAblation) {
+      if (row.lambda == lambda) paper_s = row.stability, paper_p = row.plasticity;
+    }
+    t.add_row({format_double(lambda),
+               mean_std(per_run(g, [](const RunResult&, const RunMetrics& m) { return m.stability; })), fixed(paper_s),
+               mean_std(per_run(g, [](const RunResult&, const RunMetrics& m) { return m.plasticity; })), fixed(paper_p),
+               mean_std(per_run(g, [](const RunResult&, const RunMetrics& m) { return m.j_sp; })), n_of(g)});
+  }
+  return head +
+         "PPO+EWC for each λ; λ = 0 is the PPO baseline bit for bit. S is the reward on the first task and P on "
+         "the last after training through the last (Eq. 17). The paper's λ = 0 row is its PPO baseline (§5.2); it "
+         "does not publish the λ = 1000 row.\n\n" +
+         t.markdown();
+}
+
+std::string reduction(double ppo, double ewc) {
+  if (std::isnan(ppo) || std::isnan(ewc)) return kDash;
+  if (ppo <= 0.0) return "n/a (PPO does not forget)";
+  return format_fixed(100.0 * (ppo - ewc) / ppo, 1) + " %";
+}
+
+std::string table6(const ResultSet& set) {
+  const Group ppo = make_group(set, "ppo", std::nullopt);
+  const Group ewc = proposed_group(set);
+  TextTable t({"task", "F PPO (ours)", "F PPO (paper)", "F " + ewc.label + " (ours)", "F PPO+EWC (paper)",
+               "reduction (ours)", "reduction (paper)", "Welch p"});
+  const Group& any = ppo.empty() ? ewc : ppo;
+  const std::size_t tasks = any.empty() ? 0 : any.metrics.front().forgetting.size();
+  for (std::size_t j = 0; j < tasks; ++j) {
+    const std::size_t k = any.runs.front()->tasks[j];
+    const auto f = [j](const RunResult&, const RunMetrics& m) { return m.forgetting[j]; };
+    const auto fp = per_run(ppo, f), fe = per_run(ewc, f);
+    const double mp = fp.empty() ? paper::kNone : summarize(fp).mean;
+    const double me = fe.empty() ? paper::kNone : summarize(fe).mean;
+    const auto paper_ppo = paper_at(paper::kPpoForgetting, set, k);
+    const auto paper_ewc = paper_at(paper::kEwcForgetting, set, k);
+    const auto paper_reduction = paper_at(paper::kForgettingReduction, set, k);
+    t.add_row({set.regimes[k].name, mean_std(fp), paper_ppo ? format_fixed(*paper_ppo, 3) : kDash, mean_std(fe),
+               paper_ewc ? format_fixed(*paper_ewc, 3) : kDash, reduction(mp, me),
+               paper_reduction ? format_fixed(*paper_reduction, 1) + " %" : kDash, p_value(fp, fe)});
+  }
+  return "### Table VI — forgetting index F_k = R[k][k] − R[last][k] (Eq. 16)\n\n"
+         "Positive: the reward on task k fell after later tasks. Reduction = (F_PPO − F_EWC) / F_PPO of the means, "
+         "as §5.4 states it; above 100 % means EWC's F is negative (the task improved during later tasks), below "
+         "0 % that EWC forgot more than PPO.\n\n" +
+         t.markdown();
+}
+
+std::string table7(const ResultSet& set) {
+  const Group ppo = make_group(set, "ppo", std::nullopt);
+  const Group ewc = proposed_group(set);
+  const auto [s_name, p_name] = sp_names(set);
+  TextTable t({"method", "S = " + s_name + " (ours)", "S = R_T1 (paper)", "P = " + p_name + " (ours)",
+               "P = R_T4 (paper)", "J_SP (ours)", "avg final (ours)", "n"});
+  const auto metric = [](double RunMetrics::*member) {
+    return [member](const RunResult&, const RunMetrics& m) { return m.*member; };
+  };
+  const std::pair<const Group*, std::array<double, 2>> rows[] = {
+      {&ppo, {paper::kPpoReward[0].mean, paper::kPpoReward[3].mean}},
+      {&ewc, {paper::kEwcReward[0].mean, paper::kEwcReward[3].mean}}};
+  for (const auto& [g, published] : rows) {
+    if (g->empty()) continue;
+    t.add_row({g->label, mean_std(per_run(*g, metric(&RunMetrics::stability))), fixed(published[0]),
+               mean_std(per_run(*g, metric(&RunMetrics::plasticity))), fixed(published[1]),
+               mean_std(per_run(*g, metric(&RunMetrics::j_sp))), mean_std(per_run(*g, metric(&RunMetrics::avg_final))),
+               n_of(*g)});
+  }
+  std::string p_line;
+  if (!ppo.empty() && !ewc.empty()) {
+    p_line =
+        "\nWelch p, PPO vs PPO+EWC: S " +
+        p_value(per_run(ppo, metric(&RunMetrics::stability)), per_run(ewc, metric(&RunMetrics::stability))) + ", P " +
+        p_value(per_run(ppo, metric(&RunMetrics::plasticity)), per_run(ewc, metric(&RunMetrics::plasticity))) + ".\n";
+  }
+  return "### Table VII — stability–plasticity summary\n\n"
+         "S = " +
+         s_name + " and P = " + p_name +
+         " after training through the last task (Eq. 17); J_SP = α·S + (1 − α)·P with α = " +
+         format_double(set.config.experiment.sp_alpha) + " (Eq. 14).\n\n" + t.markdown() + p_line;
+}
+
+}  // namespace
+
+std::string report_table(const ReportInput& input, int table) {
+  switch (table) {
+    case 3:
+      return table3(input.train);
+    case 4:
+      return table4(input.train);
+    case 5:
+      return table5(input.ablation);
+    case 6:
+      return table6(input.train);
+    case 7:
+      return table7(input.train);
+    default:
+      throw InputError("--table " + std::to_string(table) + ": the paper's result tables are 3 to 7");
+  }
+}
+
+std::string report_markdown(const ReportInput& input) {
+  const ResultSet& set = input.train;
+  const auto& e = set.config.experiment;
+  std::vector<std::string> seeds;
+  seeds.reserve(e.seeds.size());
+  for (int s : e.seeds) seeds.push_back(std::to_string(s));
+  std::ostringstream out;
+  out << "# Results of `" << set.config.name << "` beside the paper's\n\n"
+      << "Generated by `otec-crl report` from the CSVs in this directory"
+      << (input.ablation ? " and in `" + input.ablation->directory.filename().string() + "/`" : std::string()) << ". "
+      << "Ours: mean ± sample standard deviation (n − 1) over the seeds " << join(seeds, ", ") << ", "
+      << e.timesteps_per_task << " steps per task. The paper's numbers (§4–§5) are printed as a reference; "
+      << "nothing was tuned toward them.\n\n";
+  for (int table = 3; table <= 7; ++table) out << report_table(input, table) << "\n";
+  out << "### Figures\n\n"
+      << "- Fig. 6, learning curves: ![](fig6_learning_curves.png)\n"
+      << "- Fig. 7, forgetting matrix of PPO: ![](fig7_matrix_ppo.png)\n"
+      << "- Fig. 8, retention matrix of PPO+EWC: ![](fig8_matrix_ppo_ewc.png)\n"
+      << "- Fig. 9, stability–plasticity plane with the λ sweep: ![](fig9_stability_plasticity.png)\n"
+      << "- Table IV as bars: ![](table4_rewards.png)\n";
+  return out.str();
+}
+
+}  // namespace otec

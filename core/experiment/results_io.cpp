@@ -1,0 +1,174 @@
+#include "core/experiment/results_io.hpp"
+
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <tuple>
+
+#include "core/common/atomic_file.hpp"
+#include "core/common/csv_reader.hpp"
+#include "core/common/errors.hpp"
+#include "core/experiment/results_csv.hpp"
+
+namespace otec {
+namespace {
+
+std::string read_text(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string() + ": cannot open (is this a results directory of train or ablate?)");
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+using RunKey = std::tuple<std::string, double, int>;
+
+RunKey run_key(const CsvFile& csv, std::size_t row) {
+  return {csv.text(row, csv.column("method")), csv.number(row, csv.column("lambda")),
+          csv.integer(row, csv.column("seed"))};
+}
+
+// The regime named in a field, by its index in regimes.csv.
+std::size_t regime_at(const CsvFile& csv, std::size_t row, std::size_t column, const ExperimentData& data) {
+  try {
+    return data.index_of(csv.text(row, column));
+  } catch (const InputError& e) {
+    throw InputError(csv.source() + ":" + std::to_string(row + 2) + ": " + e.what());
+  }
+}
+
+std::vector<RegimeRow> read_regimes(const CsvFile& csv) {
+  std::vector<RegimeRow> rows;
+  for (std::size_t r = 0; r < csv.rows(); ++r) {
+    RegimeRow row;
+    row.name = csv.text(r, csv.column("regime"));
+    row.description = csv.text(r, csv.column("description"));
+    row.n_train = csv.integer(r, csv.column("n_train"));
+    row.n_eval = csv.integer(r, csv.column("n_eval"));
+    row.mu_sst = csv.number(r, csv.column("mu_sst"));
+    row.sigma_sst = csv.number(r, csv.column("sigma_sst"));
+    row.min_sst = csv.number(r, csv.column("min_sst"));
+    row.max_sst = csv.number(r, csv.column("max_sst"));
+    row.dt_hat_mean = csv.number(r, csv.column("dt_hat_mean"));
+    row.oracle_train = csv.number(r, csv.column("oracle_train"));
+    row.oracle_eval = csv.number(r, csv.column("oracle_eval"));
+    row.random_eval = csv.number(r, csv.column("random_eval"));
+    rows.push_back(row);
+  }
+  if (rows.empty()) throw InputError(csv.source() + ": no regimes");
+  return rows;
+}
+
+ExperimentData reference_of(const std::vector<RegimeRow>& rows) {
+  ExperimentData data;
+  for (const auto& row : rows) {
+    Regime regime;
+    regime.config.name = row.name;
+    regime.config.description = row.description;
+    data.regimes.push_back(regime);
+    data.oracle_train.push_back(row.oracle_train);
+    data.oracle_eval.push_back(row.oracle_eval);
+    data.random_eval.push_back(row.random_eval);
+  }
+  return data;
+}
+
+// rewards.csv holds, per run in order, R[j][k] for each trained task j and every regime k.
+std::vector<RunResult> read_rewards(const CsvFile& csv, const ExperimentData& data,
+                                    std::map<RunKey, std::size_t>& index) {
+  std::vector<RunResult> runs;
+  const std::size_t through_col = csv.column("trained_through"), task_col = csv.column("task");
+  const std::size_t reward_col = csv.column("avg_reward");
+  const std::size_t regimes = data.regimes.size();
+  for (std::size_t r = 0; r < csv.rows(); ++r) {
+    const RunKey key = run_key(csv, r);
+    auto it = index.find(key);
+    if (it == index.end()) {
+      it = index.emplace(key, runs.size()).first;
+      RunResult run;
+      run.spec = {std::get<0>(key), std::get<1>(key), std::get<2>(key)};
+      runs.push_back(run);
+    } else if (it->second + 1 != runs.size()) {
+      throw InputError(csv.source() + ":" + std::to_string(r + 2) + ": rows of run " + runs[it->second].spec.label() +
+                       " are not contiguous");
+    }
+    RunResult& run = runs[it->second];
+    const std::size_t through = regime_at(csv, r, through_col, data);
+    const std::size_t task = regime_at(csv, r, task_col, data);
+    if (run.rewards.empty() || run.rewards.back().size() == regimes) {
+      run.tasks.push_back(through);
+      run.rewards.emplace_back();
+    }
+    if (through != run.tasks.back() || task != run.rewards.back().size()) {
+      throw InputError(csv.source() + ":" + std::to_string(r + 2) +
+                       ": expected every regime in regimes.csv order after each trained task");
+    }
+    run.rewards.back().push_back(csv.number(r, reward_col));
+  }
+  for (const auto& run : runs) {
+    if (run.rewards.back().size() != regimes) {
+      throw InputError(csv.source() + ": run " + run.spec.label() + " ends with an incomplete row of R");
+    }
+  }
+  return runs;
+}
+
+// learning_curves.csv: per run, per evaluation point, one row for every regime in order.
+void read_curves(const CsvFile& csv, const ExperimentData& data, const std::map<RunKey, std::size_t>& index,
+                 std::vector<RunResult>& runs) {
+  const std::size_t training_col = csv.column("training_task"), step_col = csv.column("step");
+  const std::size_t eval_col = csv.column("eval_task"), reward_col = csv.column("avg_reward");
+  for (std::size_t r = 0; r < csv.rows(); ++r) {
+    const auto it = index.find(run_key(csv, r));
+    if (it == index.end()) {
+      throw InputError(csv.source() + ":" + std::to_string(r + 2) + ": a run that rewards.csv does not have");
+    }
+    RunResult& run = runs[it->second];
+    const std::size_t training = regime_at(csv, r, training_col, data);
+    const long step = csv.integer(r, step_col);
+    const std::size_t eval = regime_at(csv, r, eval_col, data);
+    if (run.curve.empty() || run.curve.back().rewards.size() == data.regimes.size()) {
+      std::size_t task = 0;
+      while (task < run.tasks.size() && run.tasks[task] != training) ++task;
+      if (task == run.tasks.size()) {
+        throw InputError(csv.source() + ":" + std::to_string(r + 2) + ": training task not trained by this run");
+      }
+      run.curve.push_back({task, step, {}});
+    }
+    if (eval != run.curve.back().rewards.size() || step != run.curve.back().step) {
+      throw InputError(csv.source() + ":" + std::to_string(r + 2) +
+                       ": expected every regime in regimes.csv order at each step");
+    }
+    run.curve.back().rewards.push_back(csv.number(r, reward_col));
+  }
+}
+
+}  // namespace
+
+ResultSet load_results(const std::filesystem::path& dir) {
+  ResultSet set;
+  set.directory = dir;
+  set.config_yaml = read_text(dir / "config.resolved.yaml");
+  set.config = load_config_text(set.config_yaml, (dir / "config.resolved.yaml").string());
+  set.regimes_text = read_text(dir / "regimes.csv");
+  set.regimes = read_regimes(CsvFile::parse(set.regimes_text, (dir / "regimes.csv").string()));
+  set.reference = reference_of(set.regimes);
+  std::map<RunKey, std::size_t> index;
+  set.runs = read_rewards(CsvFile::read(dir / "rewards.csv"), set.reference, index);
+  read_curves(CsvFile::read(dir / "learning_curves.csv"), set.reference, index, set.runs);
+  return set;
+}
+
+void write_result_files(const std::filesystem::path& out, const std::string& config_yaml,
+                        const std::string& regimes_text, const std::vector<RunResult>& runs, const ExperimentData& data,
+                        double sp_alpha) {
+  write_file_atomically(out / "config.resolved.yaml", config_yaml);
+  write_file_atomically(out / "regimes.csv", regimes_text);
+  write_file_atomically(out / "rewards.csv", rewards_csv(runs, data));
+  write_file_atomically(out / "forgetting.csv", forgetting_csv(runs, data, sp_alpha));
+  write_file_atomically(out / "stability_plasticity.csv", stability_plasticity_csv(runs, sp_alpha));
+  write_file_atomically(out / "learning_curves.csv", learning_curves_csv(runs, data));
+  write_file_atomically(out / "summary.csv", summary_csv(runs, data, sp_alpha));
+}
+
+}  // namespace otec

@@ -1,0 +1,41 @@
+#pragma once
+// A results directory as `train`/`ablate` write it, read back into runs: what `merge` and
+// `report` work on. Numbers round-trip exactly (format_double ↔ from_chars), so results
+// rebuilt from the CSVs give the same CSV bytes again.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/experiment/protocol.hpp"
+
+namespace otec {
+
+// One row of regimes.csv.
+struct RegimeRow {
+  std::string name, description;
+  long n_train = 0, n_eval = 0;
+  double mu_sst = 0, sigma_sst = 0, min_sst = 0, max_sst = 0, dt_hat_mean = 0;
+  double oracle_train = 0, oracle_eval = 0, random_eval = 0;
+};
+
+struct ResultSet {
+  std::filesystem::path directory;
+  std::string config_yaml;  // config.resolved.yaml as written
+  Config config;
+  std::string regimes_text;  // regimes.csv as written
+  std::vector<RegimeRow> regimes;
+  // Regime names, oracle and random references, without samples: all the CSV writers read.
+  ExperimentData reference;
+  std::vector<RunResult> runs;  // in file order
+};
+
+// Reads config.resolved.yaml, regimes.csv, rewards.csv and learning_curves.csv of `dir`.
+// Throws InputError naming the file (and line) when one is missing or inconsistent.
+ResultSet load_results(const std::filesystem::path& dir);
+
+// The CSVs of DESIGN §7 (all but checkpoints), each written atomically into `out`.
+void write_result_files(const std::filesystem::path& out, const std::string& config_yaml,
+                        const std::string& regimes_text, const std::vector<RunResult>& runs, const ExperimentData& data,
+                        double sp_alpha);
+
+}  // namespace otec

@@ -1,0 +1,238 @@
+#!/usr/bin/python3
+"""Figures of the paper (Figs. 6-9 and a Table IV bar chart) from otec-crl's CSVs.
+
+Reads only the CSVs that `otec-crl train` (RESULTS) and `otec-crl ablate` (RESULTS/ablation,
+optional) write, and writes PNGs into RESULTS (or --out). Runs headless (Agg backend).
+
+    /usr/bin/python3 scripts/plot.py results/paper [--ablation DIR] [--out DIR]
+
+Uses Debian's python3-matplotlib, hence /usr/bin/python3 rather than whatever python3 is first
+on PATH.
+"""
+import argparse
+import csv
+import os
+import sys
+from collections import OrderedDict, defaultdict
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+PAPER_LAMBDA = 5000.0
+COLORS = {"ppo": "#d62728", "ppo_ewc": "#1f77b4"}
+
+
+class InputError(Exception):
+    pass
+
+
+def read_csv(path):
+    if not os.path.exists(path):
+        raise InputError(f"{path}: missing (run otec-crl train/ablate first)")
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def group_label(method, lam):
+    return "PPO" if method == "ppo" else f"PPO+EWC (λ = {lam:g})"
+
+
+def regimes_of(results):
+    return [row["regime"] for row in read_csv(os.path.join(results, "regimes.csv"))]
+
+
+def groups_of(rows):
+    """(method, λ) groups in file order (the run-matrix order)."""
+    groups = OrderedDict()
+    for row in rows:
+        groups.setdefault((row["method"], float(row["lambda"])), None)
+    return list(groups)
+
+
+def main_groups(rows):
+    """PPO and PPO+EWC at the paper's λ if it ran, else the first λ."""
+    groups = groups_of(rows)
+    ppo = [g for g in groups if g[0] == "ppo"]
+    ewc = [g for g in groups if g[0] == "ppo_ewc"]
+    ewc_main = [g for g in ewc if g[1] == PAPER_LAMBDA] or ewc[:1]
+    return ppo[:1] + ewc_main
+
+
+def save(fig, out, filename):
+    path = os.path.join(out, filename)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+def fig6_learning_curves(results, regimes, out):
+    rows = read_csv(os.path.join(results, "learning_curves.csv"))
+    groups = main_groups(rows)
+    # values[(group)][(eval_task)][step] -> list over seeds; task of each step
+    values = defaultdict(lambda: defaultdict(lambda: defaultdict(list)))
+    task_at = {}
+    for row in rows:
+        g = (row["method"], float(row["lambda"]))
+        step = int(row["step"])
+        values[g][row["eval_task"]][step].append(float(row["avg_reward"]))
+        task_at[step] = row["training_task"]
+    steps_sorted = sorted(task_at)
+    switches = [s for prev, s in zip(steps_sorted, steps_sorted[1:]) if task_at[s] != task_at[prev]]
+
+    ncols = 2
+    nrows = (len(regimes) + 1) // 2
+    fig, axes = plt.subplots(nrows, ncols, figsize=(12, 3.6 * nrows), sharex=True, squeeze=False)
+    for i, regime in enumerate(regimes):
+        ax = axes[i // ncols][i % ncols]
+        for g in groups:
+            series = values[g][regime]
+            steps = sorted(series)
+            mean = np.array([np.mean(series[s]) for s in steps])
+            std = np.array([np.std(series[s], ddof=1) if len(series[s]) > 1 else 0.0 for s in steps])
+            ax.plot(steps, mean, color=COLORS[g[0]], label=group_label(*g), linewidth=1.6)
+            ax.fill_between(steps, mean - std, mean + std, color=COLORS[g[0]], alpha=0.2, linewidth=0)
+        for s in switches:
+            ax.axvline(s, color="gray", linestyle="--", linewidth=0.8)
+        ax.set_title(f"evaluated on {regime}")
+        ax.set_ylabel("avg reward per step")
+        ax.grid(alpha=0.3)
+        if i // ncols == nrows - 1:
+            ax.set_xlabel("env steps of sequential training (dashed: task switch)")
+    for j in range(len(regimes), nrows * ncols):
+        axes[j // ncols][j % ncols].axis("off")
+    order = " → ".join(OrderedDict((task_at[s], None) for s in steps_sorted))
+    n = max(len(v) for g in groups for v in values[g][regimes[0]].values())
+    fig.suptitle(f"Fig. 6 — learning curves during sequential training {order} (mean ± 1 std, n = {n} seeds)")
+    axes[0][0].legend(loc="lower right")
+    return save(fig, out, "fig6_learning_curves.png")
+
+
+def reward_matrix(rows, group, regimes):
+    """Mean over seeds of R[j][k]: rows = trained through, columns = evaluated regime."""
+    cells = defaultdict(list)
+    through_order = OrderedDict()
+    for row in rows:
+        if (row["method"], float(row["lambda"])) != group:
+            continue
+        through_order.setdefault(row["trained_through"], None)
+        cells[(row["trained_through"], row["task"])].append(float(row["avg_reward"]))
+    through = list(through_order)
+    matrix = np.array([[np.mean(cells[(j, k)]) for k in regimes] for j in through])
+    n = len(cells[(through[0], regimes[0])])
+    return through, matrix, n
+
+
+def fig_matrix(results, regimes, out, method, filename, title):
+    rows = read_csv(os.path.join(results, "rewards.csv"))
+    group = [g for g in main_groups(rows) if g[0] == method]
+    if not group:
+        return None
+    through, matrix, n = reward_matrix(rows, group[0], regimes)
+    fig, ax = plt.subplots(figsize=(6.4, 5.2))
+    limit = np.max(np.abs(matrix))
+    image = ax.imshow(matrix, cmap="RdYlGn", vmin=-limit, vmax=limit)
+    for j in range(matrix.shape[0]):
+        for k in range(matrix.shape[1]):
+            ax.text(k, j, f"{matrix[j, k]:.3f}", ha="center", va="center", fontsize=10)
+    ax.set_xticks(range(len(regimes)), regimes)
+    ax.set_yticks(range(len(through)), through)
+    ax.set_xlabel("evaluated on regime k")
+    ax.set_ylabel("after training through task j")
+    ax.set_title(f"{title}\n{group_label(*group[0])}: R[j][k], mean over n = {n} seeds")
+    fig.colorbar(image, ax=ax, label="avg reward per step")
+    return save(fig, out, filename)
+
+
+def fig9_stability_plasticity(results, ablation, out):
+    sp = read_csv(os.path.join(results, "stability_plasticity.csv"))
+    fig, ax = plt.subplots(figsize=(7, 5.5))
+    for g in main_groups(sp):
+        pts = [(float(r["S"]), float(r["P"])) for r in sp if (r["method"], float(r["lambda"])) == g]
+        s, p = np.array(pts).T
+        ax.scatter(s, p, color=COLORS[g[0]], alpha=0.55, s=30, label=f"{group_label(*g)}: one point per seed")
+        ax.scatter([s.mean()], [p.mean()], color=COLORS[g[0]], marker="*", s=320, edgecolor="black",
+                   label=f"{group_label(*g)}: mean", zorder=3)
+    if ablation is not None:
+        rows = read_csv(os.path.join(ablation, "stability_plasticity.csv"))
+        means = []
+        for g in groups_of(rows):
+            pts = np.array([(float(r["S"]), float(r["P"])) for r in rows if (r["method"], float(r["lambda"])) == g])
+            means.append((g[1], pts[:, 0].mean(), pts[:, 1].mean()))
+        lam, s, p = zip(*means)
+        ax.plot(s, p, color="black", linestyle=":", marker="o", markersize=5, label="λ sweep (means)", zorder=2)
+        for l_, s_, p_ in means:
+            ax.annotate(f"λ={l_:g}", (s_, p_), textcoords="offset points", xytext=(6, 4), fontsize=9)
+    ax.set_xlabel("stability S = R_T1 after T4 (avg reward per step)")
+    ax.set_ylabel("plasticity P = R_T4 after T4 (avg reward per step)")
+    ax.set_title("Fig. 9 — stability–plasticity plane (upper right is better)")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8, loc="best")
+    return save(fig, out, "fig9_stability_plasticity.png")
+
+
+def table4_bars(results, regimes, out):
+    rows = read_csv(os.path.join(results, "rewards.csv"))
+    final = list(OrderedDict((r["trained_through"], None) for r in rows))[-1]
+    groups = main_groups(rows)
+    oracle = {}
+    fig, ax = plt.subplots(figsize=(8, 4.8))
+    width = 0.8 / max(1, len(groups))
+    x = np.arange(len(regimes))
+    for i, g in enumerate(groups):
+        means, stds = [], []
+        for k in regimes:
+            v = [float(r["avg_reward"]) for r in rows
+                 if (r["method"], float(r["lambda"])) == g and r["trained_through"] == final and r["task"] == k]
+            means.append(np.mean(v))
+            stds.append(np.std(v, ddof=1) if len(v) > 1 else 0.0)
+        for r in rows:
+            oracle[r["task"]] = float(r["oracle_reward"])
+        ax.bar(x + (i - (len(groups) - 1) / 2) * width, means, width, yerr=stds, capsize=4,
+               color=COLORS[g[0]], label=f"{group_label(*g)} (n = {len(v)})")
+    ax.scatter(x, [oracle[k] for k in regimes], marker="_", s=900, color="black", linewidths=2, label="oracle",
+               zorder=3)
+    ax.axhline(0, color="gray", linewidth=0.8)
+    ax.set_xticks(x, regimes)
+    ax.set_xlabel("regime (eval split)")
+    ax.set_ylabel("avg reward per step")
+    ax.set_title(f"Table IV — reward after training through {final} (mean ± 1 std over seeds)")
+    ax.legend(fontsize=9, loc="lower left")
+    ax.grid(axis="y", alpha=0.3)
+    return save(fig, out, "table4_rewards.png")
+
+
+def main(argv):
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("results", help="a train output directory, e.g. results/paper")
+    parser.add_argument("--ablation", help="an ablate output directory (default: RESULTS/ablation if present)")
+    parser.add_argument("--out", help="where to write the PNGs (default: RESULTS)")
+    args = parser.parse_args(argv)
+    out = args.out or args.results
+    ablation = args.ablation
+    if ablation is None and os.path.exists(os.path.join(args.results, "ablation", "stability_plasticity.csv")):
+        ablation = os.path.join(args.results, "ablation")
+    try:
+        os.makedirs(out, exist_ok=True)
+        regimes = regimes_of(args.results)
+        written = [
+            fig6_learning_curves(args.results, regimes, out),
+            fig_matrix(args.results, regimes, out, "ppo", "fig7_matrix_ppo.png", "Fig. 7 — forgetting matrix"),
+            fig_matrix(args.results, regimes, out, "ppo_ewc", "fig8_matrix_ppo_ewc.png", "Fig. 8 — retention matrix"),
+            fig9_stability_plasticity(args.results, ablation, out),
+            table4_bars(args.results, regimes, out),
+        ]
+    except (InputError, KeyError, ValueError) as e:
+        print(f"plot.py: error: {e}", file=sys.stderr)
+        return 2
+    for path in written:
+        if path:
+            print(f"wrote {path}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
