@@ -16,20 +16,24 @@ int run_ablate(const SweepOptions& options) {
     config.experiment.methods = {"ppo_ewc"};
     if (!lambdas_given) config.experiment.lambda = config.experiment.ablation_lambda;
   });
+  const auto complete = r.complete_runs();
   const std::string& first = r.data.regimes[r.tasks.front()].config.name;
   const std::string& last = r.data.regimes[r.tasks.back()].config.name;
-  std::cout << "Table V analogue: EWC strength λ — stability S = R_" << first << " and plasticity P = R_" << last
-            << " after training through " << last << " (mean ± std over seeds)\n\n"
-            << ablation_table(r.runs, r.config.experiment.sp_alpha) << "\n"
-            << r.runs.size() << " runs in " << format_fixed(r.seconds, 1) << " s; results in " << r.out.string()
-            << "\n";
-  return 0;
+  if (!complete.empty()) {
+    std::cout << "Table V analogue: EWC strength λ — stability S = R_" << first << " and plasticity P = R_" << last
+              << " after training through " << last << " (mean ± std over seeds)\n\n"
+              << ablation_table(complete, r.config.experiment.sp_alpha) << "\n";
+  }
+  std::cout << complete.size() << " of " << r.runs.size() << " runs complete in " << format_fixed(r.seconds, 1)
+            << " s; results in " << r.out.string() << "\n";
+  return r.exit_status;
 }
 
 }  // namespace
 
 Command add_ablate_command(CLI::App& app) {
   auto options = std::make_shared<SweepOptions>();
+  options->command = "ablate";
   options->config = "configs/paper.yaml";
   CLI::App* sub = app.add_subcommand("ablate", "Sweep the EWC strength lambda with PPO+EWC (Table V)");
   sub->add_option("config", options->config, "experiment YAML file (default: configs/paper.yaml)");

@@ -12,18 +12,22 @@ namespace {
 
 int run_train(const SweepOptions& options) {
   const SweepOutcome r = run_sweep_command(options, "", nullptr);
-  std::cout << "Table IV analogue: average reward per step on each regime's eval split after training through "
-            << r.data.regimes[r.tasks.back()].config.name << " (mean ± std over seeds)\n\n"
-            << final_reward_table(r.runs, r.data) << "\n"
-            << r.runs.size() << " runs in " << format_fixed(r.seconds, 1) << " s; results in " << r.out.string()
-            << "\n";
-  return 0;
+  const auto complete = r.complete_runs();
+  if (!complete.empty()) {
+    std::cout << "Table IV analogue: average reward per step on each regime's eval split after training through "
+              << r.data.regimes[r.tasks.back()].config.name << " (mean ± std over seeds)\n\n"
+              << final_reward_table(complete, r.data) << "\n";
+  }
+  std::cout << complete.size() << " of " << r.runs.size() << " runs complete in " << format_fixed(r.seconds, 1)
+            << " s; results in " << r.out.string() << "\n";
+  return r.exit_status;
 }
 
 }  // namespace
 
 Command add_train_command(CLI::App& app) {
   auto options = std::make_shared<SweepOptions>();
+  options->command = "train";
   CLI::App* sub =
       app.add_subcommand("train", "Train the run matrix (methods x lambda x seeds) sequentially over the regimes");
   sub->add_option("config", options->config, "experiment YAML file (e.g. configs/paper.yaml)")->required();

@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
+#include <csignal>
 #include <iostream>
 
 #include "app/command.hpp"
@@ -18,6 +19,8 @@ void setup_logging(bool verbose, bool quiet) {
 }
 
 int run(int argc, char** argv) {
+  // Past a file-size limit a write should fail with an error we report, not kill the process.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{
       "otec-crl: continual reinforcement learning (PPO, PPO+EWC) of open-cycle OTEC supervisory control\n"
       "across thermal regimes built from sea-surface-temperature NetCDF data.",
@@ -38,6 +41,19 @@ int run(int argc, char** argv) {
   commands.push_back(otec::app::add_report_command(app));
   commands.push_back(otec::app::add_config_command(app));
 
+  // The first word that is not a global flag names the command (CLI11 would only say one is missing).
+  int first = 1;
+  while (first < argc && argv[first][0] == '-') ++first;
+  std::string names;
+  bool known = first == argc;
+  for (const auto& command : commands) {
+    names += (names.empty() ? "" : ", ") + command.subcommand->get_name();
+    known = known || command.subcommand->get_name() == argv[first];
+  }
+  if (!known) {
+    std::cerr << "otec-crl: error: unknown command '" << argv[first] << "' (commands: " << names << ")\n";
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,13 +1,14 @@
 #pragma once
 // The output directory of a command: refused when it already holds results (unless
-// --force), created otherwise.
+// --force or --resume), created otherwise.
 #include <filesystem>
 #include <string>
 
 namespace otec::app {
 
-// Throws InputError if `dir` exists and is not empty and `force` is false; with `force`,
-// removes the files otec-crl writes there (not anything else). Creates `dir`.
-void prepare_output_directory(const std::filesystem::path& dir, bool force);
+// Throws InputError if `dir` exists and is not empty and `keep` (--force, --resume) is false.
+// Creates `dir`; removes nothing: results there are replaced file by file, each atomically,
+// only once the new ones are complete.
+void prepare_output_directory(const std::filesystem::path& dir, bool keep);
 
 }  // namespace otec::app

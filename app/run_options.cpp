@@ -94,7 +94,13 @@ void add_run_selection_options(CLI::App& sub, RunSelection& selection, bool with
                               : "EWC strengths to sweep, e.g. 0,1000,5000,10000 (default: experiment.ablation_lambda)");
   sub.add_option("--seeds", selection.seeds, "seeds: a range 42-46 or a list 42,43 (default: experiment.seeds)");
   sub.add_option("--threads", selection.threads, "runs in parallel (default: all cores)")
-      ->check(CLI::PositiveNumber.description(" >= 1"));
+      ->check(CLI::Validator(
+          [](const std::string& text) {
+            int value = 0;
+            return parse_int(text, value) && value >= 1 ? std::string()
+                                                        : "expected a whole number of threads >= 1, got '" + text + "'";
+          },
+          "INT >= 1"));
   sub.add_option("--shard", selection.shard,
                  "K/N: run only the K-th of N stable slices of the run matrix (merge the outputs with `merge`)");
 }

@@ -3,9 +3,13 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <fstream>
 #include <mutex>
+#include <sstream>
 
+#include "app/checkpoint_staging.hpp"
 #include "app/command.hpp"
+#include "app/interrupt.hpp"
 #include "app/output_directory.hpp"
 #include "core/common/errors.hpp"
 #include "core/experiment/checkpoint.hpp"
@@ -54,7 +58,96 @@ class Progress {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
+// A shell word: as is when it is plain, else in single quotes.
+std::string shell_word(const std::string& word) {
+  const bool plain = !word.empty() && word.find_first_not_of(
+                                          "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                          "0123456789._/=,:+-") == std::string::npos;
+  if (plain) return word;
+  std::string quoted = "'";
+  for (char c : word) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
+// The command line that continues an interrupted sweep.
+std::string resume_command(const SweepOptions& o, const std::filesystem::path& out) {
+  std::string line =
+      "otec-crl " + o.command + " " + shell_word(o.config) + " --out " + shell_word(out.string()) + " --resume";
+  const std::pair<const char*, const std::string*> flags[] = {{"--methods", &o.selection.methods},
+                                                              {"--lambda", &o.selection.lambdas},
+                                                              {"--seeds", &o.selection.seeds},
+                                                              {"--tasks", &o.tasks},
+                                                              {"--shard", &o.selection.shard}};
+  for (const auto& [flag, value] : flags) {
+    if (!value->empty()) line += std::string(" ") + flag + " " + shell_word(*value);
+  }
+  for (const auto& set : o.overrides) line += " --set " + shell_word(set);
+  return line;
+}
+
+// Each run's last task checkpoint in `staging`, as the point it resumes from.
+std::vector<std::optional<ResumePoint>> find_resume_points(const std::filesystem::path& staging,
+                                                           const std::vector<RunSpec>& specs,
+                                                           const std::vector<std::size_t>& tasks,
+                                                           const ExperimentData& data, const std::string& config_yaml) {
+  std::vector<std::optional<ResumePoint>> points(specs.size());
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    for (std::size_t j = tasks.size(); j-- > 0;) {
+      const auto path =
+          staging / run_directory_name(specs[i]) / ("after_" + data.regimes[tasks[j]].config.name + ".nc");
+      if (!std::filesystem::exists(path)) continue;
+      const Checkpoint c = read_checkpoint(path);
+      if (c.config_yaml != config_yaml) {
+        throw InputError("--resume: " + path.string() +
+                         " was made with another config or other flags; resume with the same ones");
+      }
+      points[i] = resume_point(c, specs[i], tasks, data, path.string());
+      break;
+    }
+  }
+  return points;
+}
+
+// Failed and interrupted runs on stderr; the exit status they call for.
+int report_run_statuses(const std::vector<RunResult>& runs, const SweepOptions& options,
+                        const std::filesystem::path& out, const InterruptWatcher& watcher) {
+  std::size_t complete = 0, failed = 0, stopped = 0, stopped_tasks = 0;
+  for (const auto& run : runs) {
+    if (run.status == RunStatus::complete) ++complete;
+    if (run.status == RunStatus::failed) {
+      ++failed;
+      spdlog::error("run failed: {}", run.error);
+    }
+    if (run.status == RunStatus::interrupted) {
+      ++stopped;
+      stopped_tasks += run.rewards.size();
+    }
+  }
+  if (watcher.interrupted()) {
+    spdlog::warn(
+        "interrupted by {}: {} of {} runs complete (their rows are in {}); {} stopped with {} task(s) "
+        "checkpointed. Continue with:\n  {}",
+        watcher.signal_number() == SIGTERM ? "SIGTERM" : "SIGINT", complete, runs.size(), out.string(), stopped,
+        stopped_tasks, resume_command(options, out));
+    return 130;
+  }
+  if (failed > 0) {
+    spdlog::error("{} of {} runs failed (marked in {}/runs.csv): the others are in the CSVs", failed, runs.size(),
+                  out.string());
+    return 1;
+  }
+  return 0;
+}
+
 }  // namespace
+
+std::vector<RunResult> SweepOutcome::complete_runs() const {
+  std::vector<RunResult> complete;
+  for (const auto& run : runs) {
+    if (run.complete()) complete.push_back(run);
+  }
+  return complete;
+}
 
 void add_sweep_options(CLI::App& sub, SweepOptions& options, bool with_methods) {
   sub.add_option("--out", options.out,
@@ -62,12 +155,16 @@ void add_sweep_options(CLI::App& sub, SweepOptions& options, bool with_methods) 
                               : "output directory (default: results/<name>/ablation)");
   sub.add_option("--tasks", options.tasks, "regimes to train on, in order, e.g. T1,T2 (default: all)");
   sub.add_flag("--force", options.force, "overwrite the results already in --out");
+  sub.add_flag("--resume", options.resume,
+               "continue the runs in --out from their last task checkpoints (same config and flags)")
+      ->excludes("--force");
   add_run_selection_options(sub, options.selection, with_methods);
   add_set_option(sub, options.overrides);
 }
 
 SweepOutcome run_sweep_command(const SweepOptions& options, const std::string& default_subdirectory,
                                const std::function<void(Config&)>& adjust) {
+  namespace fs = std::filesystem;
   SweepOutcome outcome;
   Config& config = outcome.config;
   config = load_config(options.config, options.overrides);
@@ -80,30 +177,53 @@ SweepOutcome run_sweep_command(const SweepOptions& options, const std::string& d
     throw InputError("--shard " + options.selection.shard + ": selects no run of the " + std::to_string(matrix.size()) +
                      " in the run matrix");
   }
-  outcome.out = options.out.empty() ? std::filesystem::path("results") / config.name / default_subdirectory
-                                    : std::filesystem::path(options.out);
-  prepare_output_directory(outcome.out, options.force);
+  outcome.out = options.out.empty() ? fs::path("results") / config.name / default_subdirectory : fs::path(options.out);
+  const fs::path& out = outcome.out;
+  const std::string config_yaml = resolved_config_yaml(config);
+  if (options.resume) {
+    if (!fs::exists(out / "checkpoints") && !fs::exists(out / ".checkpoints.partial")) {
+      throw InputError("--resume: " + out.string() + " holds no checkpoints to resume from");
+    }
+    std::ifstream previous(out / "config.resolved.yaml", std::ios::binary);
+    std::stringstream text;
+    text << previous.rdbuf();
+    if (previous && text.str() != config_yaml) {
+      throw InputError("--resume: " + (out / "config.resolved.yaml").string() +
+                       " differs from this command's config and flags; resume with the same ones");
+    }
+  }
+  prepare_output_directory(out, options.force || options.resume);
 
   outcome.data = prepare_experiment(config);
   const ExperimentData& data = outcome.data;
   outcome.tasks = task_order(data, options.tasks);
   const int threads = thread_count(options.selection);
-  spdlog::info(
-      "{} runs x {} tasks on {} thread(s) -> {}{}", specs.size(), outcome.tasks.size(), threads, outcome.out.string(),
-      shard.count > 1 ? " (shard " + options.selection.shard + " of " + std::to_string(matrix.size()) + " runs)" : "");
 
-  const std::string config_yaml = resolved_config_yaml(config);
-  CheckpointWriter checkpoints(outcome.out / "checkpoints");
-  Progress progress(specs.size() * outcome.tasks.size(), data);
+  CheckpointStaging staging(out, options.resume);
+  const auto resume = options.resume ? find_resume_points(staging.directory(), specs, outcome.tasks, data, config_yaml)
+                                     : std::vector<std::optional<ResumePoint>>(specs.size());
+  std::size_t done_before = 0;
+  for (const auto& point : resume) done_before += point ? point->history.rewards.size() : 0;
+  spdlog::info(
+      "{} runs x {} tasks on {} thread(s) -> {}{}{}", specs.size(), outcome.tasks.size(), threads, out.string(),
+      shard.count > 1 ? " (shard " + options.selection.shard + " of " + std::to_string(matrix.size()) + " runs)" : "",
+      options.resume ? "; resuming, " + std::to_string(done_before) + " task(s) already done" : "");
+
+  CheckpointWriter checkpoints(staging.directory());
+  Progress progress(specs.size() * outcome.tasks.size() - done_before, data);
+  InterruptWatcher watcher;
   RunObserver observer;
+  observer.stop = &watcher.stop_flag();
   observer.task_done = [&](const TaskSnapshot& t) {
     checkpoints.write(make_checkpoint(t, data, config_yaml));
     progress.task_done(t);
   };
   const auto start = std::chrono::steady_clock::now();
-  outcome.runs = run_sweep(config, data, specs, outcome.tasks, threads, observer);
+  outcome.runs = run_sweep(config, data, specs, outcome.tasks, threads, observer, &resume);
   outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  write_result_files(outcome.out, config_yaml, regimes_csv(data), outcome.runs, data, config.experiment.sp_alpha);
+  write_result_files(out, config_yaml, regimes_csv(data), outcome.runs, data, config.experiment.sp_alpha);
+  staging.commit();
+  outcome.exit_status = report_run_statuses(outcome.runs, options, out, watcher);
   return outcome;
 }
 

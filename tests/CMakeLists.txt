@@ -10,5 +10,7 @@ add_dependencies(otec_tests otec-crl)
 
 # Tests tagged [long] (the paper-sized runs) get the ctest label `long`; scripts/test.sh skips
 # them (-LE long), ctest --test-dir build -L long runs them.
-catch_discover_tests(otec_tests TEST_SPEC "~[long]")
-catch_discover_tests(otec_tests TEST_SPEC "[long]" TEST_PREFIX "long:" PROPERTIES LABELS long)
+# `-w NoTests` fails a ctest entry whose filter matches no test case (a name with ';' would be
+# split by CMake and silently run nothing), so every registered test really runs.
+catch_discover_tests(otec_tests TEST_SPEC "~[long]" EXTRA_ARGS -w NoTests)
+catch_discover_tests(otec_tests TEST_SPEC "[long]" TEST_PREFIX "long:" EXTRA_ARGS -w NoTests PROPERTIES LABELS long)

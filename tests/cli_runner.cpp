@@ -2,6 +2,8 @@
 
 #include <sys/wait.h>
 
+#include <catch2/catch.hpp>
+
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -24,6 +26,19 @@ std::vector<std::string> lines(const std::string& text) {
 }
 
 std::vector<std::string> CliResult::err_lines() const { return lines(err); }
+
+void expect_input_error(const CliResult& r, const std::string& needle) {
+  INFO(r.err);
+  CHECK(r.status == 2);
+  const auto lines = r.err_lines();
+  REQUIRE(!lines.empty());
+  CHECK(lines.back().rfind("otec-crl: error: ", 0) == 0);
+  CHECK(lines.back().find(needle) != std::string::npos);
+  int error_lines = 0;
+  for (const auto& line : lines) error_lines += line.find("error") != std::string::npos ? 1 : 0;
+  CHECK(error_lines == 1);
+  CHECK(r.err.find("terminate") == std::string::npos);
+}
 
 CliResult run_cli(const std::string& args) { return run_shell(std::string(OTEC_CRL_BIN) + " " + args); }
 

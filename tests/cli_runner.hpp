@@ -18,6 +18,10 @@ CliResult run_cli(const std::string& args);
 // A shell command line (sh -c), e.g. a script of scripts/.
 CliResult run_shell(const std::string& command_line);
 
+// Status 2, one error line naming `needle`, and nothing else on stderr but log lines
+// (Catch2 checks, so call it inside a test case).
+void expect_input_error(const CliResult& r, const std::string& needle);
+
 // A whole file as bytes ("" if it cannot be read), and text split into lines.
 std::string slurp(const std::filesystem::path& path);
 std::vector<std::string> lines(const std::string& text);

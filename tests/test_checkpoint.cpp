@@ -53,6 +53,19 @@ TEST_CASE("checkpoint write → read → evaluate is identical", "[experiment][c
   CHECK(back.config_yaml == yaml);
   CHECK(load_config_text(back.config_yaml, "stored").ppo.n_steps == config.ppo.n_steps);
   CHECK(evaluate_checkpoint(back, config, data, "test") == rewards[2]);
+  // The run so far, for --resume.
+  CHECK(back.task_order == std::vector<std::string>{"T1", "T2", "T3"});
+  CHECK(back.rewards == rewards);
+  CHECK(back.run_steps == original.run_steps);
+  CHECK(back.run_steps == 3 * 64);
+  CHECK(back.last_eval == original.last_eval);
+  REQUIRE(back.curve.size() == original.curve.size());
+  REQUIRE_FALSE(back.curve.empty());
+  for (std::size_t p = 0; p < back.curve.size(); ++p) {
+    CHECK(back.curve[p].task == original.curve[p].task);
+    CHECK(back.curve[p].step == original.curve[p].step);
+    CHECK(back.curve[p].rewards == original.curve[p].rewards);
+  }
 
   const auto last = load_checkpoints(dir.path(), false);
   REQUIRE(last.size() == 1);
@@ -75,7 +88,7 @@ TEST_CASE("checkpoints of another format version, shape or a damaged file are in
   CHECK_THROWS_MATCHES(
       read_checkpoint(dir.file("v99.nc")), InputError,
       Catch::Message(dir.file("v99.nc") +
-                     ": checkpoint format version 99 is not supported (this otec-crl reads version 1)"));
+                     ": checkpoint format version 99 is not supported (this otec-crl reads version 2)"));
   c.format_version = kCheckpointFormatVersion;
   write_checkpoint(dir.file("ok.nc"), c);
   Config other = config;

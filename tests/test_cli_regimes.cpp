@@ -6,6 +6,7 @@
 #include "tests/cli_runner.hpp"
 #include "tests/synthetic_netcdf.hpp"
 
+using otec::test::expect_input_error;
 using otec::test::run_cli;
 using otec::test::TempDir;
 
@@ -13,19 +14,6 @@ namespace {
 
 const std::string kPaper = std::string(OTEC_SOURCE_DIR) + "/configs/paper.yaml";
 
-// Status 2, one error line naming `needle`, and nothing else on stderr but log lines.
-void expect_input_error(const otec::test::CliResult& r, const std::string& needle) {
-  INFO(r.err);
-  CHECK(r.status == 2);
-  const auto lines = r.err_lines();
-  REQUIRE(!lines.empty());
-  CHECK(lines.back().rfind("otec-crl: error: ", 0) == 0);
-  CHECK(lines.back().find(needle) != std::string::npos);
-  int error_lines = 0;
-  for (const auto& line : lines) error_lines += line.find("error") != std::string::npos ? 1 : 0;
-  CHECK(error_lines == 1);
-  CHECK(r.err.find("terminate") == std::string::npos);
-}
 
 }  // namespace
 

@@ -10,8 +10,8 @@
 
 using otec::test::lines;
 using otec::test::run_cli;
-using otec::test::slurp;
 using otec::test::run_shell;
+using otec::test::slurp;
 using otec::test::TempDir;
 
 namespace {

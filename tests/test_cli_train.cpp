@@ -9,6 +9,7 @@
 #include "tests/cli_runner.hpp"
 #include "tests/synthetic_netcdf.hpp"
 
+using otec::test::expect_input_error;
 using otec::test::lines;
 using otec::test::run_cli;
 using otec::test::slurp;
@@ -119,15 +120,12 @@ TEST_CASE("train --tasks trains a subset in the given order", "[cli][train]") {
   CHECK(lines(slurp(dir.path() / "o/forgetting.csv")).size() == 2);  // T2 only
 }
 
+// (The flags every sweep command shares are checked in test_robustness.cpp.)
 TEST_CASE("train and eval reject bad flags with status 2 and one line", "[cli][train][errors]") {
   TempDir dir;
   const std::pair<std::string, std::string> cases[] = {
       {"train " + kSmoke + " --tasks T9", "--tasks: no regime 'T9'"},
-      {"train " + kSmoke + " --seeds 42-", "--seeds 42-: expected a range"},
       {"train " + kSmoke + " --seeds abc", "--seeds abc: expected a range"},
-      {"train " + kSmoke + " --lambda abc", "--lambda abc: expected a list of numbers >= 0"},
-      {"train " + kSmoke + " --lambda -1", "--lambda -1: expected a list of numbers >= 0"},
-      {"train " + kSmoke + " --threads 0", "--threads"},
       {"train " + kSmoke + " --methods foo", "--methods: unknown method 'foo'"},
       {"train " + kSmoke + " --set ppo.n_steps=1", "ppo.n_steps: must be at least 2"},
       {"train " + kSmoke + " --set experiment.methods=[sac]", "experiment.methods: unknown method 'sac'"},
@@ -137,10 +135,7 @@ TEST_CASE("train and eval reject bad flags with status 2 and one line", "[cli][t
   };
   for (const auto& [command, message] : cases) {
     INFO(command);
-    const auto r = run_cli("-q " + command + " --out " + dir.file("out"));
-    CHECK(r.status == 2);
-    CHECK(r.err_lines().size() == 1);
-    CHECK(r.err.find(message) != std::string::npos);
+    expect_input_error(run_cli("-q " + command + " --out " + dir.file("out")), message);
   }
 }
 

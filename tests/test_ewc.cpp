@@ -132,7 +132,7 @@ TEST_CASE("PPO+EWC with λ = 0 is the PPO baseline bit for bit", "[cl][ewc][dete
   CHECK(ewc.anchors().size() == 1);  // the Fisher was computed, just not applied
 }
 
-TEST_CASE("with λ = 1e7 the actor stays at θ* through a later task; PPO drifts away", "[cl][ewc]") {
+TEST_CASE("with λ = 1e7 the actor stays at θ* through a later task, while PPO drifts away", "[cl][ewc]") {
   const Config config = load_config(kSmoke, {"experiment.timesteps_per_task=512"});
   const ExperimentData data = prepare_experiment(config);
   auto drift = [&](const std::string& method, double lambda) {

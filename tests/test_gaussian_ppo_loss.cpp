@@ -94,7 +94,7 @@ TEST_CASE("PPO loss gradient matches finite differences in both clip branches", 
   CHECK(terms.total == Approx(terms.policy_loss + 0.01 * terms.entropy_loss + 0.5 * terms.value_loss));
 }
 
-TEST_CASE("clipped samples carry no policy gradient; the value loss is MSE without ½", "[rl][gradient]") {
+TEST_CASE("clipped samples carry no policy gradient, and the value loss is MSE without ½", "[rl][gradient]") {
   LossFixture f;
   // One sample, ratio e^0.5 > 1.2 with a positive advantage: the clipped branch is the min.
   const Eigen::Index one = 1;

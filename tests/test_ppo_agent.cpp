@@ -61,7 +61,7 @@ TEST_CASE("rollouts store unclipped actions and bootstrap truncations with γ·V
   }
 }
 
-TEST_CASE("a run is bit-reproducible from its seed; another seed differs", "[rl][ppo][determinism]") {
+TEST_CASE("a run is bit-reproducible from its seed, and another seed differs", "[rl][ppo][determinism]") {
   const Config config = load_config(kSource + "/configs/smoke.yaml");
   const ExperimentData data = prepare_experiment(config);
   auto train = [&](int seed) {

@@ -1,42 +1,51 @@
 #include "core/common/atomic_file.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
 
-#include <cstdio>
+#include <cerrno>
+#include <cstring>
 
 #include "core/common/errors.hpp"
 
 namespace otec {
+namespace {
 
-AtomicFile::AtomicFile(std::filesystem::path target) : target_(std::move(target)) {
-  temp_ = target_;
-  temp_ += ".tmp." + std::to_string(::getpid());
-  out_.open(temp_, std::ios::binary | std::ios::trunc);
-  if (!out_) throw RunError("cannot write " + temp_.string() + ": check that the directory exists and is writable");
+[[noreturn]] void fail(const std::string& what, const std::filesystem::path& path, int error) {
+  throw RunError("cannot " + what + " " + path.string() + ": " + std::strerror(error));
 }
 
-AtomicFile::~AtomicFile() {
-  if (!committed_) {
-    out_.close();
-    std::error_code ignored;
-    std::filesystem::remove(temp_, ignored);
-  }
-}
-
-void AtomicFile::commit() {
-  out_.flush();
-  if (!out_) throw RunError("failed writing " + temp_.string() + " (disk full?)");
-  out_.close();
-  std::error_code ec;
-  std::filesystem::rename(temp_, target_, ec);
-  if (ec) throw RunError("cannot rename " + temp_.string() + " to " + target_.string() + ": " + ec.message());
-  committed_ = true;
-}
+}  // namespace
 
 void write_file_atomically(const std::filesystem::path& target, const std::string& contents) {
-  AtomicFile file(target);
-  file.stream() << contents;
-  file.commit();
+  std::filesystem::path temp = target;
+  temp += ".tmp." + std::to_string(::getpid());
+  const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) fail("write", target, errno);
+  const auto abandon = [&](const char* what) {
+    const int error = errno;
+    ::close(fd);
+    ::unlink(temp.c_str());
+    fail(what, target, error);
+  };
+  std::size_t done = 0;
+  while (done < contents.size()) {
+    const ssize_t n = ::write(fd, contents.data() + done, contents.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) abandon("write");
+    done += static_cast<std::size_t>(n);
+  }
+  if (::fsync(fd) != 0) abandon("flush");
+  if (::close(fd) != 0) {
+    const int error = errno;
+    ::unlink(temp.c_str());
+    fail("write", target, error);
+  }
+  if (::rename(temp.c_str(), target.c_str()) != 0) {
+    const int error = errno;
+    ::unlink(temp.c_str());
+    fail("rename a temporary file onto", target, error);
+  }
 }
 
 }  // namespace otec

@@ -19,4 +19,16 @@ class RunError : public std::runtime_error {
   explicit RunError(const std::string& message) : std::runtime_error(message) {}
 };
 
+// A run whose numbers stopped being finite (divergence): that run fails, the others go on.
+class NumericalError : public RunError {
+ public:
+  explicit NumericalError(const std::string& message) : RunError(message) {}
+};
+
+// A run stopped at a step boundary because the user asked (SIGINT/SIGTERM); not a failure.
+class RunInterrupted : public std::runtime_error {
+ public:
+  RunInterrupted() : std::runtime_error("interrupted") {}
+};
+
 }  // namespace otec

@@ -1,8 +1,12 @@
 #include "core/experiment/checkpoint.hpp"
 
 #include <netcdf.h>
+#include <netcdf_mem.h>
 #include <unistd.h>
 
+#include <cstdlib>
+
+#include "core/common/atomic_file.hpp"
 #include "core/common/errors.hpp"
 #include "core/common/format.hpp"
 #include "core/sst/netcdf_file.hpp"
@@ -22,11 +26,13 @@ std::string layer_shapes(const MlpShape& shape) {
 
 class NcWriter {
  public:
-  NcWriter(const std::string& path) : path_(path) {
-    ok(nc_create(path.c_str(), NC_CLOBBER | NC_NETCDF4, &id_), path_, "create");
+  // The file is built in memory and written by write_file_atomically, so a full disk is an
+  // error we report (HDF5 itself crashes at exit after a failed write).
+  explicit NcWriter(const std::string& path) : path_(path) {
+    ok(nc_create_mem(path.c_str(), NC_NETCDF4, std::size_t{1} << 20, &id_), path_, "create");
   }
   ~NcWriter() {
-    if (id_ >= 0) nc_close(id_);
+    if (id_ >= 0) nc_abort(id_);  // only when building the file failed
   }
   NcWriter(const NcWriter&) = delete;
   NcWriter& operator=(const NcWriter&) = delete;
@@ -56,9 +62,17 @@ class NcWriter {
   void end_definitions() { ok(nc_enddef(id_), path_, "enddef"); }
   void put(int var, const float* data) { ok(nc_put_var_float(id_, var, data), path_, "data"); }
   void put(int var, const double* data) { ok(nc_put_var_double(id_, var, data), path_, "data"); }
-  void close() {
-    ok(nc_close(id_), path_, "close");
+  void put(int var, const long long* data) { ok(nc_put_var_longlong(id_, var, data), path_, "data"); }
+  void put(int var, const int* data) { ok(nc_put_var_int(id_, var, data), path_, "data"); }
+  // The finished file's bytes.
+  std::string close() {
+    NC_memio memory{};
+    const int status = nc_close_memio(id_, &memory);
     id_ = -1;
+    ok(status, path_, "close");
+    std::string bytes(static_cast<const char*>(memory.memory), memory.size);
+    std::free(memory.memory);
+    return bytes;
   }
 
  private:
@@ -96,13 +110,19 @@ Checkpoint make_checkpoint(const TaskSnapshot& t, const ExperimentData& data, co
   c.rng_minibatch = t.agent.minibatch_rng().state();
   c.rng_fisher = t.agent.fisher_rng().state();
   c.config_yaml = config_yaml;
+  for (std::size_t j = 0; j <= t.task; ++j) c.task_order.push_back(data.regimes[t.history.tasks[j]].config.name);
+  c.rewards = t.history.rewards;
+  c.curve = t.history.curve;
+  c.run_steps = t.history.run_steps;
+  c.last_eval = t.history.last_eval;
   return c;
 }
 
-void write_checkpoint(const std::filesystem::path& path, const Checkpoint& c) {
-  const std::string temp = path.string() + ".tmp." + std::to_string(::getpid());
+namespace {
+
+std::string netcdf_bytes(const std::string& path, const Checkpoint& c) {
   {
-    NcWriter nc(temp);
+    NcWriter nc(path);
     const int params = nc.dim("parameter", static_cast<std::size_t>(c.parameters.size()));
     const int actions = nc.dim("action", static_cast<std::size_t>(c.action_size));
     const int anchors = nc.dim("anchor", c.anchors.size());
@@ -117,6 +137,14 @@ void write_checkpoint(const std::filesystem::path& path, const Checkpoint& c) {
     const int v_mean =
         nc.var("standardization_mean", NC_DOUBLE, {regimes, features}, "feature means (mean, std, min, max)");
     const int v_std = nc.var("standardization_std", NC_DOUBLE, {regimes, features}, "feature standard deviations");
+    const int trained = nc.dim("trained", c.rewards.size());
+    const int points = nc.dim("curve_point", c.curve.size());
+    const int v_rewards =
+        nc.var("rewards", NC_DOUBLE, {trained, regimes}, "R[j][k]: mean eval reward on regime k after task j");
+    const int v_curve_task = nc.var("curve_task", NC_INT, {points}, "learning curve: task index in training order");
+    const int v_curve_step = nc.var("curve_step", NC_INT64, {points}, "learning curve: env steps of the run");
+    const int v_curve_reward =
+        nc.var("curve_reward", NC_DOUBLE, {points, regimes}, "learning curve: mean eval reward per regime");
     nc.integer("format_version", c.format_version);
     nc.text(NC_GLOBAL, "method", c.method);
     nc.real("lambda", c.lambda);
@@ -139,6 +167,9 @@ void write_checkpoint(const std::filesystem::path& path, const Checkpoint& c) {
     nc.text(NC_GLOBAL, "rng_minibatch", c.rng_minibatch);
     nc.text(NC_GLOBAL, "rng_fisher", c.rng_fisher);
     nc.text(NC_GLOBAL, "config_yaml", c.config_yaml);
+    nc.text(NC_GLOBAL, "task_order", join(c.task_order, ","));
+    nc.integer("run_steps", c.run_steps);
+    nc.integer("last_eval", c.last_eval);
     nc.text(NC_GLOBAL, "Conventions", "otec-crl checkpoint");
     nc.end_definitions();
     nc.put(v_params, c.parameters.data());
@@ -167,11 +198,29 @@ void write_checkpoint(const std::filesystem::path& path, const Checkpoint& c) {
       nc.put(v_mean, mean.data());
       nc.put(v_std, std.data());
     }
-    nc.close();
+    std::vector<double> rewards, curve_reward;
+    std::vector<int> curve_task;
+    std::vector<long long> curve_step;
+    for (const auto& row : c.rewards) rewards.insert(rewards.end(), row.begin(), row.end());
+    for (const auto& point : c.curve) {
+      curve_task.push_back(static_cast<int>(point.task));
+      curve_step.push_back(point.step);
+      curve_reward.insert(curve_reward.end(), point.rewards.begin(), point.rewards.end());
+    }
+    if (!rewards.empty()) nc.put(v_rewards, rewards.data());
+    if (!curve_task.empty()) {
+      nc.put(v_curve_task, curve_task.data());
+      nc.put(v_curve_step, curve_step.data());
+      nc.put(v_curve_reward, curve_reward.data());
+    }
+    return nc.close();
   }
-  std::error_code ec;
-  std::filesystem::rename(temp, path, ec);
-  if (ec) throw RunError("cannot rename " + temp + " to " + path.string() + ": " + ec.message());
+}
+
+}  // namespace
+
+void write_checkpoint(const std::filesystem::path& path, const Checkpoint& c) {
+  write_file_atomically(path, netcdf_bytes(path.string(), c));
 }
 
 std::filesystem::path CheckpointWriter::write(const Checkpoint& c) {
@@ -186,6 +235,18 @@ std::filesystem::path CheckpointWriter::write(const Checkpoint& c) {
 }
 
 namespace {
+
+// "T1,T2" → {"T1", "T2"}; "" → {}.
+std::vector<std::string> split_names(const std::string& names) {
+  std::vector<std::string> out;
+  if (names.empty()) return out;
+  std::size_t start = 0;
+  for (std::size_t comma; (comma = names.find(',', start)) != std::string::npos; start = comma + 1) {
+    out.push_back(names.substr(start, comma - start));
+  }
+  out.push_back(names.substr(start));
+  return out;
+}
 
 class CheckpointReader {
  public:
@@ -278,16 +339,7 @@ Checkpoint read_checkpoint(const std::filesystem::path& path) {
     c.anchors.push_back({Eigen::Map<const Eigen::VectorXd>(fisher.data() + offset, n).cast<float>(),
                          Eigen::Map<const Eigen::VectorXd>(anchor.data() + offset, n).cast<float>()});
   }
-  const std::string names = in.text("regimes");
-  c.regime_names = names.empty() ? std::vector<std::string>{} : [&names] {
-    std::vector<std::string> out;
-    std::size_t start = 0;
-    for (std::size_t comma; (comma = names.find(',', start)) != std::string::npos; start = comma + 1) {
-      out.push_back(names.substr(start, comma - start));
-    }
-    out.push_back(names.substr(start));
-    return out;
-  }();
+  c.regime_names = split_names(in.text("regimes"));
   const std::vector<double> mean = in.doubles("standardization_mean"), std = in.doubles("standardization_std");
   if (mean.size() != c.regime_names.size() * kFeatureCount || std.size() != mean.size())
     in.fail("standardization sizes");
@@ -303,7 +355,70 @@ Checkpoint read_checkpoint(const std::filesystem::path& path) {
   c.rng_minibatch = in.text("rng_minibatch");
   c.rng_fisher = in.text("rng_fisher");
   c.config_yaml = in.text("config_yaml");
+  const std::string order = in.text("task_order");
+  c.task_order = split_names(order);
+  c.run_steps = static_cast<long>(in.integer("run_steps"));
+  c.last_eval = static_cast<long>(in.integer("last_eval"));
+  const std::size_t regimes = c.regime_names.size();
+  const std::vector<double> rewards = in.doubles("rewards");
+  if (regimes == 0 || rewards.size() != c.task_order.size() * regimes || c.task_index < 0 ||
+      c.task_order.size() != static_cast<std::size_t>(c.task_index) + 1) {
+    in.fail("rewards/task_order sizes");
+  }
+  for (std::size_t j = 0; j < c.task_order.size(); ++j) {
+    c.rewards.emplace_back(rewards.begin() + static_cast<std::ptrdiff_t>(j * regimes),
+                           rewards.begin() + static_cast<std::ptrdiff_t>((j + 1) * regimes));
+  }
+  const std::vector<double> task = in.doubles("curve_task"), step = in.doubles("curve_step");
+  const std::vector<double> reward = in.doubles("curve_reward");
+  if (task.size() != step.size() || reward.size() != task.size() * regimes) in.fail("learning curve sizes");
+  for (std::size_t p = 0; p < task.size(); ++p) {
+    if (!(task[p] >= 0 && task[p] < static_cast<double>(c.task_order.size()))) in.fail("learning curve task index");
+    c.curve.push_back({static_cast<std::size_t>(task[p]), static_cast<long>(step[p]),
+                       std::vector<double>(reward.begin() + static_cast<std::ptrdiff_t>(p * regimes),
+                                           reward.begin() + static_cast<std::ptrdiff_t>((p + 1) * regimes))});
+  }
   return c;
+}
+
+ResumePoint resume_point(const Checkpoint& c, const RunSpec& spec, const std::vector<std::size_t>& tasks,
+                         const ExperimentData& data, const std::string& origin) {
+  if (c.method != spec.method || c.lambda != spec.lambda || c.seed != spec.seed) {
+    throw InputError(origin + ": a checkpoint of another run (" + RunSpec{c.method, c.lambda, c.seed}.label() + ")");
+  }
+  bool same_order = c.task_order.size() <= tasks.size() && c.regime_names.size() == data.regimes.size();
+  for (std::size_t j = 0; same_order && j < c.task_order.size(); ++j) {
+    same_order = c.task_order[j] == data.regimes[tasks[j]].config.name;
+  }
+  for (std::size_t k = 0; same_order && k < c.regime_names.size(); ++k) {
+    same_order = c.regime_names[k] == data.regimes[k].config.name;
+  }
+  if (!same_order) {
+    throw InputError(origin + ": trained on " + join(c.task_order, ",") +
+                     ", which does not begin the task order of this run; resume with the same --tasks");
+  }
+  ResumePoint point;
+  point.history.spec = spec;
+  point.history.tasks = tasks;
+  point.history.rewards = c.rewards;
+  point.history.curve = c.curve;
+  point.history.run_steps = c.run_steps;
+  point.history.last_eval = c.last_eval;
+  point.restore = [c, origin](PpoAgent& agent, Regularizer* regularizer) {
+    if (agent.parameters().size() != c.parameters.size()) {
+      throw InputError(origin + ": checkpoint network does not match the config's");
+    }
+    agent.parameters() = c.parameters;
+    agent.optimizer().first_moment() = c.adam_m;
+    agent.optimizer().second_moment() = c.adam_v;
+    agent.optimizer().step_count() = c.adam_step;
+    if (!agent.action_rng().set_state(c.rng_action) || !agent.minibatch_rng().set_state(c.rng_minibatch) ||
+        !agent.fisher_rng().set_state(c.rng_fisher)) {
+      throw InputError(origin + ": damaged random-generator state");
+    }
+    if (auto* ewc = dynamic_cast<Ewc*>(regularizer)) ewc->anchors() = c.anchors;
+  };
+  return point;
 }
 
 }  // namespace otec

@@ -2,7 +2,8 @@
 // Checkpoints: one NetCDF-4 file per run and task (DESIGN §7), readable by ncdump and
 // xarray: the flat parameter vector with the layer shapes as attributes, log σ, Adam's
 // moments and step, EWC's Fishers and anchors, per-regime standardization, the random
-// generators' states, the resolved config as text and a format version.
+// generators' states, the run's results so far (R rows, learning curve: for --resume), the
+// resolved config as text and a format version.
 #include <Eigen/Dense>
 #include <cstdint>
 #include <filesystem>
@@ -15,7 +16,7 @@
 
 namespace otec {
 
-constexpr int kCheckpointFormatVersion = 1;
+constexpr int kCheckpointFormatVersion = 2;
 
 struct Checkpoint {
   int format_version = kCheckpointFormatVersion;
@@ -35,6 +36,12 @@ struct Checkpoint {
   std::vector<Standardization> standardization;
   std::string rng_action, rng_minibatch, rng_fisher;
   std::string config_yaml;
+  // The run so far: training order (regime names), R rows of tasks 0..task_index, the
+  // learning curve (task index, run step, reward per regime) and the step counters.
+  std::vector<std::string> task_order;
+  std::vector<std::vector<double>> rewards;
+  std::vector<CurvePoint> curve;
+  long run_steps = 0, last_eval = 0;
 };
 
 // "<method>_l<λ>_s<seed>", the run's checkpoint directory name.
@@ -57,5 +64,11 @@ class CheckpointWriter {
 void write_checkpoint(const std::filesystem::path& path, const Checkpoint& checkpoint);
 // Throws InputError naming the file for anything that is not a checkpoint of this format.
 Checkpoint read_checkpoint(const std::filesystem::path& path);
+
+// The point a run resumes from: its results so far, and a restore of the agent (parameters,
+// Adam, random streams) and of EWC's anchors. Throws InputError if the checkpoint does not
+// belong to `spec` trained on `tasks` (regime indices of `data`).
+ResumePoint resume_point(const Checkpoint& checkpoint, const RunSpec& spec, const std::vector<std::size_t>& tasks,
+                         const ExperimentData& data, const std::string& origin);
 
 }  // namespace otec

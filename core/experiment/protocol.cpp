@@ -1,5 +1,7 @@
 #include "core/experiment/protocol.hpp"
 
+#include <cmath>
+
 #include "core/common/errors.hpp"
 #include "core/common/format.hpp"
 
@@ -32,11 +34,28 @@ std::string RunSpec::label() const {
   return method + " λ=" + format_double(lambda) + " seed " + std::to_string(seed);
 }
 
+const char* run_status_name(RunStatus status) {
+  switch (status) {
+    case RunStatus::complete:
+      return "complete";
+    case RunStatus::failed:
+      return "failed";
+    case RunStatus::interrupted:
+      return "interrupted";
+  }
+  return "unknown";
+}
+
 std::vector<double> evaluate_all(const PpoAgent& agent, const ExperimentData& data, const EnvConfig& env) {
   std::vector<double> rewards;
   rewards.reserve(data.eval.size());
-  for (const auto& split : data.eval)
-    rewards.push_back(mean_reward(split, agent.deterministic_actions(split.observations), env));
+  for (std::size_t k = 0; k < data.eval.size(); ++k) {
+    const double r = mean_reward(data.eval[k], agent.deterministic_actions(data.eval[k].observations), env);
+    if (!std::isfinite(r)) {
+      throw NumericalError("non-finite evaluation reward on " + data.regimes[k].config.name);
+    }
+    rewards.push_back(r);
+  }
   return rewards;
 }
 
@@ -46,33 +65,50 @@ double normalized_score(double reward, double oracle, double random) {
 }
 
 RunResult run_protocol(const Config& config, const ExperimentData& data, const RunSpec& spec,
-                       const std::vector<std::size_t>& tasks, Regularizer* regularizer, const RunObserver& observer) {
+                       const std::vector<std::size_t>& tasks, Regularizer* regularizer, const RunObserver& observer,
+                       const ResumePoint* resume) {
   RunResult result;
+  PpoAgent agent(static_cast<int>(kFeatureCount), config.network, config.ppo, static_cast<std::uint64_t>(spec.seed));
+  if (resume != nullptr) {
+    result = resume->history;
+    resume->restore(agent, regularizer);
+  }
   result.spec = spec;
   result.tasks = tasks;
-  PpoAgent agent(static_cast<int>(kFeatureCount), config.network, config.ppo, static_cast<std::uint64_t>(spec.seed));
   const long interval = config.experiment.eval_interval > 0 ? config.experiment.eval_interval : config.ppo.n_steps;
-  long run_steps = 0, last_eval = 0;
-  for (std::size_t j = 0; j < tasks.size(); ++j) {
-    OtecEnv env(data.train[tasks[j]], config.env);
-    long task_steps = 0;
-    agent.train_task(env, config.experiment.timesteps_per_task, regularizer, [&](long done) {
-      run_steps += done - task_steps;
-      task_steps = done;
-      if (run_steps - last_eval >= interval) {
-        result.curve.push_back({j, run_steps, evaluate_all(agent, data, config.env)});
-        last_eval = run_steps;
+  std::size_t j = result.rewards.size();
+  long task_steps = 0;
+  try {
+    for (; j < tasks.size(); ++j) {
+      if (observer.stop_requested()) throw RunInterrupted();
+      OtecEnv env(data.train[tasks[j]], config.env);
+      task_steps = 0;
+      agent.train_task(env, config.experiment.timesteps_per_task, regularizer, [&](long done) {
+        result.run_steps += done - task_steps;
+        task_steps = done;
+        if (result.run_steps - result.last_eval >= interval) {
+          result.curve.push_back({j, result.run_steps, evaluate_all(agent, data, config.env)});
+          result.last_eval = result.run_steps;
+        }
+        if (observer.stop_requested()) throw RunInterrupted();
+      });
+      // Algorithm 1, lines 16–17: the Fisher on the final rollout, then θ* ← θ.
+      if (regularizer != nullptr) {
+        regularizer->end_task({agent.network(), agent.parameters(), agent.buffer().observations, agent.fisher_rng()});
       }
-    });
-    // Algorithm 1, lines 16–17: the Fisher on the final rollout, then θ* ← θ.
-    if (regularizer != nullptr) {
-      regularizer->end_task({agent.network(), agent.parameters(), agent.buffer().observations, agent.fisher_rng()});
+      result.rewards.push_back(evaluate_all(agent, data, config.env));
+      if (observer.task_done) {
+        observer.task_done({spec, j, data.regimes[tasks[j]].config.name, task_steps, result.rewards.back(), agent,
+                            regularizer, result});
+      }
     }
-    result.rewards.push_back(evaluate_all(agent, data, config.env));
-    if (observer.task_done) {
-      observer.task_done(
-          {spec, j, data.regimes[tasks[j]].config.name, task_steps, result.rewards.back(), agent, regularizer});
-    }
+  } catch (const NumericalError& e) {
+    result.status = RunStatus::failed;
+    result.error = spec.label() + ": task " + data.regimes[tasks[j]].config.name + " (" + std::to_string(j + 1) +
+                   " of " + std::to_string(tasks.size()) + "), env steps " + std::to_string(task_steps + 1) + "-" +
+                   std::to_string(task_steps + config.ppo.n_steps) + " of the task: " + e.what();
+  } catch (const RunInterrupted&) {
+    result.status = RunStatus::interrupted;
   }
   return result;
 }

@@ -3,6 +3,7 @@
 // T1 → … → Tn with parameters and Adam moments carried over, evaluated deterministically
 // on every regime's eval split after each task. Every run of every command goes through
 // run_protocol.
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -33,6 +34,29 @@ struct RunSpec {
   std::string label() const;  // "ppo seed 42", "ppo_ewc λ=5000 seed 42"
 };
 
+// One learning-curve evaluation (Fig. 6): during training of `task`, after `step` env steps
+// of the whole run, the mean reward on every regime's eval split.
+struct CurvePoint {
+  std::size_t task;
+  long step;
+  std::vector<double> rewards;
+};
+
+enum class RunStatus { complete, failed, interrupted };
+const char* run_status_name(RunStatus status);
+
+struct RunResult {
+  RunSpec spec;
+  std::vector<std::size_t> tasks;            // regime index of each task, in training order
+  std::vector<std::vector<double>> rewards;  // R[j][k]: after task j, on regime k (Eq. 15)
+  std::vector<CurvePoint> curve;
+  long run_steps = 0;  // env steps trained so far
+  long last_eval = 0;  // run step of the last learning-curve evaluation
+  RunStatus status = RunStatus::complete;
+  std::string error;  // why it failed: run, task, step and what was not finite
+  bool complete() const { return status == RunStatus::complete; }
+};
+
 // What an observer sees when a run finishes a task (progress, checkpoints).
 struct TaskSnapshot {
   const RunSpec& spec;
@@ -42,25 +66,20 @@ struct TaskSnapshot {
   const std::vector<double>& rewards;  // R[task][k] for every regime k
   const PpoAgent& agent;
   const Regularizer* regularizer;
+  const RunResult& history;  // everything up to and including this task
 };
 
 struct RunObserver {
   std::function<void(const TaskSnapshot&)> task_done;  // may be called from several threads
+  const std::atomic<bool>* stop = nullptr;             // set: stop at the next step boundary
+  bool stop_requested() const { return stop != nullptr && stop->load(std::memory_order_relaxed); }
 };
 
-// One learning-curve evaluation (Fig. 6): during training of `task`, after `step` env steps
-// of the whole run, the mean reward on every regime's eval split.
-struct CurvePoint {
-  std::size_t task;
-  long step;
-  std::vector<double> rewards;
-};
-
-struct RunResult {
-  RunSpec spec;
-  std::vector<std::size_t> tasks;            // regime index of each task, in training order
-  std::vector<std::vector<double>> rewards;  // R[j][k]: after task j, on regime k (Eq. 15)
-  std::vector<CurvePoint> curve;
+// Where a resumed run picks up: the results of its completed tasks and how to put the agent
+// and the regularizer back in the state they had after the last of them.
+struct ResumePoint {
+  RunResult history;
+  std::function<void(PpoAgent&, Regularizer*)> restore;
 };
 
 // Mean per-step reward of the deterministic policy on each regime's eval split.
@@ -69,7 +88,10 @@ std::vector<double> evaluate_all(const PpoAgent& agent, const ExperimentData& da
 // (R − R_random) / (R_oracle − R_random): 0 for random controls, 1 for the oracle.
 double normalized_score(double reward, double oracle, double random);
 
+// Trains one run through `tasks` (from `resume` if given). A run whose numbers stop being
+// finite comes back `failed` with the reason; one stopped by observer.stop, `interrupted`.
 RunResult run_protocol(const Config& config, const ExperimentData& data, const RunSpec& spec,
-                       const std::vector<std::size_t>& tasks, Regularizer* regularizer, const RunObserver& observer);
+                       const std::vector<std::size_t>& tasks, Regularizer* regularizer, const RunObserver& observer,
+                       const ResumePoint* resume = nullptr);
 
 }  // namespace otec

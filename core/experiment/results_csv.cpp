@@ -185,4 +185,12 @@ std::string ablation_table(const std::vector<RunResult>& runs, double sp_alpha) 
   return table.render();
 }
 
+std::string runs_csv(const std::vector<RunResult>& runs) {
+  CsvTable csv({"method", "lambda", "seed", "status", "tasks_done", "error"});
+  for (const auto& run : runs) {
+    csv.add(run_columns(run.spec).add(run_status_name(run.status)).add(run.rewards.size()).add(run.error));
+  }
+  return csv.text();
+}
+
 }  // namespace otec

@@ -162,13 +162,18 @@ ResultSet load_results(const std::filesystem::path& dir) {
 void write_result_files(const std::filesystem::path& out, const std::string& config_yaml,
                         const std::string& regimes_text, const std::vector<RunResult>& runs, const ExperimentData& data,
                         double sp_alpha) {
+  std::vector<RunResult> complete;
+  for (const auto& run : runs) {
+    if (run.complete()) complete.push_back(run);
+  }
   write_file_atomically(out / "config.resolved.yaml", config_yaml);
   write_file_atomically(out / "regimes.csv", regimes_text);
-  write_file_atomically(out / "rewards.csv", rewards_csv(runs, data));
-  write_file_atomically(out / "forgetting.csv", forgetting_csv(runs, data, sp_alpha));
-  write_file_atomically(out / "stability_plasticity.csv", stability_plasticity_csv(runs, sp_alpha));
-  write_file_atomically(out / "learning_curves.csv", learning_curves_csv(runs, data));
-  write_file_atomically(out / "summary.csv", summary_csv(runs, data, sp_alpha));
+  write_file_atomically(out / "rewards.csv", rewards_csv(complete, data));
+  write_file_atomically(out / "forgetting.csv", forgetting_csv(complete, data, sp_alpha));
+  write_file_atomically(out / "stability_plasticity.csv", stability_plasticity_csv(complete, sp_alpha));
+  write_file_atomically(out / "learning_curves.csv", learning_curves_csv(complete, data));
+  write_file_atomically(out / "summary.csv", summary_csv(complete, data, sp_alpha));
+  write_file_atomically(out / "runs.csv", runs_csv(runs));
 }
 
 }  // namespace otec

@@ -33,7 +33,8 @@ struct ResultSet {
 // Throws InputError naming the file (and line) when one is missing or inconsistent.
 ResultSet load_results(const std::filesystem::path& dir);
 
-// The CSVs of DESIGN §7 (all but checkpoints), each written atomically into `out`.
+// The CSVs of DESIGN §7 (all but checkpoints) from the complete runs, and runs.csv with the
+// status of every run, each written atomically into `out`.
 void write_result_files(const std::filesystem::path& out, const std::string& config_yaml,
                         const std::string& regimes_text, const std::vector<RunResult>& runs, const ExperimentData& data,
                         double sp_alpha);

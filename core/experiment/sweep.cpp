@@ -27,7 +27,8 @@ std::unique_ptr<Regularizer> make_regularizer(const RunSpec& spec, const Config&
 }
 
 std::vector<RunResult> run_sweep(const Config& config, const ExperimentData& data, const std::vector<RunSpec>& specs,
-                                 const std::vector<std::size_t>& tasks, int threads, const RunObserver& observer) {
+                                 const std::vector<std::size_t>& tasks, int threads, const RunObserver& observer,
+                                 const std::vector<std::optional<ResumePoint>>* resume) {
   std::vector<RunResult> results(specs.size());
   std::atomic<std::size_t> next{0};
   std::exception_ptr failure;
@@ -35,8 +36,16 @@ std::vector<RunResult> run_sweep(const Config& config, const ExperimentData& dat
   auto worker = [&] {
     for (std::size_t i = next++; i < specs.size(); i = next++) {
       try {
+        if (observer.stop_requested()) {
+          results[i] = resume != nullptr && (*resume)[i] ? (*resume)[i]->history : RunResult{};
+          results[i].spec = specs[i];
+          results[i].tasks = tasks;
+          if (results[i].rewards.size() != tasks.size()) results[i].status = RunStatus::interrupted;
+          continue;
+        }
         const auto regularizer = make_regularizer(specs[i], config);
-        results[i] = run_protocol(config, data, specs[i], tasks, regularizer.get(), observer);
+        const ResumePoint* from = resume != nullptr && (*resume)[i] ? &*(*resume)[i] : nullptr;
+        results[i] = run_protocol(config, data, specs[i], tasks, regularizer.get(), observer, from);
       } catch (...) {
         const std::lock_guard<std::mutex> lock(failure_mutex);
         if (!failure) failure = std::current_exception();

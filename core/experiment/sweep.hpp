@@ -4,6 +4,7 @@
 // from them — are the same whatever the thread count.
 #include <functional>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "core/experiment/protocol.hpp"
@@ -18,7 +19,10 @@ std::vector<RunSpec> run_matrix(const std::vector<std::string>& methods, const s
 std::unique_ptr<Regularizer> make_regularizer(const RunSpec& spec, const Config& config);
 
 // Runs every spec on all tasks; `observer` may be called from several threads at once.
+// `resume[i]`, if given and set, is where run i picks up. A run that fails numerically or is
+// interrupted comes back with that status; the others go on (after observer.stop, none start).
 std::vector<RunResult> run_sweep(const Config& config, const ExperimentData& data, const std::vector<RunSpec>& specs,
-                                 const std::vector<std::size_t>& tasks, int threads, const RunObserver& observer);
+                                 const std::vector<std::size_t>& tasks, int threads, const RunObserver& observer,
+                                 const std::vector<std::optional<ResumePoint>>* resume = nullptr);
 
 }  // namespace otec

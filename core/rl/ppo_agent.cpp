@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/common/errors.hpp"
 #include "core/rl/gaussian.hpp"
 
 namespace otec {
@@ -67,6 +68,7 @@ void PpoAgent::collect_rollout(OtecEnv& env) {
       // A time limit is not a terminal state: bootstrap from V(s_T), as SB3 does.
       reward += gamma * value_of(result.observation);
     }
+    if (!std::isfinite(reward)) throw NumericalError("non-finite reward in the rollout");
     buffer_.rewards[step] = reward;
     last_obs_ = done ? env.reset() : result.observation;
     last_episode_start_ = done;
@@ -100,10 +102,16 @@ UpdateStats PpoAgent::update(const Regularizer* regularizer) {
       stats.last = loss_.evaluate(params_.data(), minibatch, coefficients, grads_.data());
       if (regularizer != nullptr) regularizer->add_gradient(params_, grads_);
       stats.grad_norm = clip_grad_norm(grads_, max_norm);
+      // A NaN anywhere in the gradient makes the norm NaN; one check covers loss, penalty and grads.
+      if (!std::isfinite(stats.last.total) || !std::isfinite(stats.grad_norm)) {
+        throw NumericalError(std::string("non-finite ") + (std::isfinite(stats.last.total) ? "gradient" : "loss") +
+                             " in the PPO update");
+      }
       adam_.step(params_, grads_);
       ++stats.minibatches;
     }
   }
+  if (!params_.allFinite()) throw NumericalError("non-finite parameters after the PPO update");
   return stats;
 }
 

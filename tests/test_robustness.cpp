@@ -1,0 +1,171 @@
+// Interrupt and resume, failed runs, output that cannot be written, bad command lines:
+// nothing computed is lost and nothing half-written is left.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <map>
+#include <set>
+
+#include "tests/cli_runner.hpp"
+#include "tests/synthetic_netcdf.hpp"
+
+using otec::test::expect_input_error;
+using otec::test::lines;
+using otec::test::run_cli;
+using otec::test::run_shell;
+using otec::test::slurp;
+using otec::test::TempDir;
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kSource = OTEC_SOURCE_DIR;
+const std::string kSmoke = kSource + "/configs/smoke.yaml";
+const std::string kBin = OTEC_CRL_BIN;
+const char* const kFiles[] = {"config.resolved.yaml",     "regimes.csv",         "rewards.csv", "forgetting.csv",
+                              "stability_plasticity.csv", "learning_curves.csv", "summary.csv", "runs.csv"};
+
+// Every file below `dir` (relative path → bytes).
+std::map<std::string, std::string> snapshot(const fs::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& entry : fs::recursive_directory_iterator(dir)) {
+    if (entry.is_regular_file()) files[fs::relative(entry.path(), dir).string()] = slurp(entry.path());
+  }
+  return files;
+}
+
+// Starts `args`, waits until `marker` exists, sends `signal`, returns the exit status and stderr.
+otec::test::CliResult interrupt_when(const std::string& args, const std::string& marker, const std::string& signal) {
+  return run_shell(kBin + " " + args + " & pid=$!; while [ ! -e " + marker +
+                   " ] && kill -0 $pid 2>/dev/null; do sleep 0.01; done; kill -" + signal + " $pid; wait $pid");
+}
+
+}  // namespace
+
+TEST_CASE("an interrupted sweep resumes to the bytes of an uninterrupted one", "[robustness][resume]") {
+  TempDir dir;
+  // Long enough (about a second and a half on two threads) to be stopped in the middle.
+  const std::string flags = " --set experiment.timesteps_per_task=30000 --set network.hidden=[64,64] --threads 2";
+  const auto whole = run_cli("-q train " + kSmoke + flags + " --out " + dir.file("whole"));
+  REQUIRE(whole.status == 0);
+
+  const std::string cut = dir.file("cut");
+  const auto first = interrupt_when("-q train " + kSmoke + flags + " --out " + cut,
+                                    cut + "/.checkpoints.partial/ppo_l0_s1/after_T1.nc", "INT");
+  INFO(first.err);
+  REQUIRE(first.status == 130);
+  CHECK(first.err.find("interrupted by SIGINT") != std::string::npos);
+  CHECK(first.err.find("otec-crl train " + kSmoke + " --out " + cut + " --resume --set") != std::string::npos);
+  const auto status = lines(slurp(fs::path(cut) / "runs.csv"));
+  REQUIRE(status.size() == 1 + 4);
+  CHECK(status[1].find(",interrupted,") != std::string::npos);
+  CHECK(fs::exists(fs::path(cut) / "checkpoints/ppo_l0_s1/after_T1.nc"));
+  CHECK_FALSE(fs::exists(fs::path(cut) / ".checkpoints.partial"));
+
+  // Stop the resumed sweep again, this time with SIGTERM, then let it finish.
+  const auto second = interrupt_when("-q train " + kSmoke + flags + " --out " + cut + " --resume",
+                                     cut + "/.checkpoints.partial/ppo_l0_s1/after_T3.nc", "TERM");
+  INFO(second.err);
+  REQUIRE((second.status == 130 || second.status == 0));
+  const auto last = run_cli("-q train " + kSmoke + flags + " --out " + cut + " --resume");
+  INFO(last.err);
+  REQUIRE(last.status == 0);
+  for (const char* file : kFiles) {
+    INFO(file);
+    CHECK(slurp(fs::path(cut) / file) == slurp(dir.path() / "whole" / file));
+  }
+  std::set<std::string> a, b;
+  for (const auto& [name, bytes] : snapshot(dir.path() / "whole/checkpoints")) a.insert(name);
+  for (const auto& [name, bytes] : snapshot(fs::path(cut) / "checkpoints")) b.insert(name);
+  CHECK(a == b);
+  CHECK(a.size() == 4 * 4);
+
+  SECTION("--resume with other flags, without checkpoints, or with --force is refused") {
+    const auto other = run_cli("-q train " + kSmoke + " --out " + cut + " --resume");
+    CHECK(other.status == 2);
+    CHECK(other.err.find("differs from this command's config and flags") != std::string::npos);
+    const auto none = run_cli("-q train " + kSmoke + " --out " + dir.file("empty") + " --resume");
+    CHECK(none.status == 2);
+    CHECK(none.err.find("holds no checkpoints to resume from") != std::string::npos);
+    CHECK(run_cli("-q train " + kSmoke + " --out " + cut + " --resume --force").status == 2);
+  }
+}
+
+TEST_CASE("a diverging run fails alone with one line naming run, task and steps, the others finish", "[robustness]") {
+  TempDir dir;
+  // With this absurd learning rate seeds 1 and 3 diverge in a later task and seeds 2 and 4 do not.
+  const auto r =
+      run_cli("-q train " + kSmoke + " --methods ppo --seeds 1-4 --set ppo.learning_rate=4 --out " + dir.file("o"));
+  INFO(r.err);
+  CHECK(r.status == 1);
+  const auto runs = lines(slurp(dir.path() / "o/runs.csv"));
+  REQUIRE(runs.size() == 1 + 4);
+  std::set<std::string> failed, complete;
+  for (std::size_t i = 1; i < runs.size(); ++i) {
+    const std::string seed = runs[i].substr(6, 1);
+    (runs[i].find(",failed,") != std::string::npos ? failed : complete).insert(seed);
+  }
+  REQUIRE_FALSE(failed.empty());
+  REQUIRE_FALSE(complete.empty());
+  std::size_t error_lines = 0;
+  for (const auto& line : r.err_lines()) {
+    if (line.rfind("error: run failed: ppo seed ", 0) != 0) continue;
+    ++error_lines;
+    CHECK(line.find(": task T") != std::string::npos);
+    CHECK(line.find("env steps ") != std::string::npos);
+    CHECK(line.find("non-finite") != std::string::npos);
+  }
+  CHECK(error_lines == failed.size());
+  CHECK(r.err.find(std::to_string(failed.size()) + " of 4 runs failed") != std::string::npos);
+  // The CSVs hold the complete runs only; runs.csv marks the failed ones.
+  std::set<std::string> seeds_in_rewards;
+  for (const auto& row : lines(slurp(dir.path() / "o/rewards.csv"))) {
+    if (row.rfind("ppo,0,", 0) == 0) seeds_in_rewards.insert(row.substr(6, 1));
+  }
+  CHECK(seeds_in_rewards == complete);
+  CHECK(slurp(dir.path() / "o/rewards.csv").find("nan") == std::string::npos);
+  CHECK(lines(slurp(dir.path() / "o/rewards.csv")).size() == 1 + complete.size() * 16);
+}
+
+TEST_CASE("output that cannot be written: status 1 naming the path, earlier results untouched", "[robustness]") {
+  TempDir dir;
+  const std::string out = dir.file("o");
+  REQUIRE(run_cli("-q train " + kSmoke + " --seeds 1 --out " + out).status == 0);
+  const auto before = snapshot(out);
+  // A file-size limit makes every write past 8 KiB fail (EFBIG), as a full disk would (ENOSPC).
+  const auto r = run_shell("ulimit -f 8; " + kBin + " -q train " + kSmoke + " --seeds 2 --force --out " + out);
+  CHECK(r.status == 1);
+  CHECK(r.err_lines().size() == 1);
+  CHECK(r.err.find("otec-crl: error: cannot write " + out) != std::string::npos);
+  CHECK(r.err.find("File too large") != std::string::npos);
+  CHECK(snapshot(out) == before);  // no temporary file, no staging area, the old bytes
+
+  const auto unwritable = run_cli("-q train " + kSmoke + " --seeds 1 --out /proc/otec-crl-results");
+  CHECK(unwritable.status == 1);
+  CHECK(unwritable.err.find("/proc/otec-crl-results") != std::string::npos);
+}
+
+TEST_CASE("bad command lines: status 2 and one line each", "[robustness][cli][errors]") {
+  TempDir dir;
+  const std::pair<std::string, std::string> cases[] = {
+      {"train " + kSmoke + " --bogus", "--bogus"},
+      {"frobnicate " + kSmoke, "unknown command 'frobnicate'"},
+      {"train " + kSmoke + " --seeds 42-", "--seeds 42-: expected a range"},
+      {"train " + kSmoke + " --lambda abc", "--lambda abc: expected a list of numbers >= 0"},
+      {"train " + kSmoke + " --lambda -1", "--lambda -1: expected a list of numbers >= 0"},
+      {"train " + kSmoke + " --threads 0", "--threads: expected a whole number of threads >= 1, got '0'"},
+      {"train " + kSmoke + " --threads two", "--threads: expected a whole number of threads >= 1, got 'two'"},
+      {"train " + kSmoke + " --shard 3/2", "--shard 3/2: expected K/N with 1 <= K <= N"},
+      {"ablate " + kSmoke + " --shard 0/2", "--shard 0/2: expected K/N"},
+      {"train " + dir.file("missing.yaml"), dir.file("missing.yaml") + ": config file not found"},
+      {"ablate " + dir.file("missing.yaml"), dir.file("missing.yaml") + ": config file not found"},
+      {"train", "config is required"},
+      {"report " + dir.file("none"), "config.resolved.yaml: cannot open"},
+      {"merge " + dir.file("m"), "shards is required"},
+  };
+  for (const auto& [command, message] : cases) {
+    INFO(command);
+    expect_input_error(run_cli("-q " + command), message);
+  }
+  CHECK(fs::is_empty(dir.path()));
+}
