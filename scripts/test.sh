@@ -1,6 +1,23 @@
 #!/usr/bin/env bash
 # Set-up (packages, build), then the test suite (without the paper-sized `long` runs).
+#   scripts/test.sh              the Release build in build/
+#   scripts/test.sh --sanitize   the same suite built with AddressSanitizer + UBSan in build-sanitize/
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scripts/setup.sh
-ctest --test-dir build --output-on-failure -j "$(nproc)" -LE long
+case "${1:-}" in
+  "")
+    scripts/setup.sh
+    ctest --test-dir build --output-on-failure -j "$(nproc)" -LE long
+    ;;
+  --sanitize)
+    BUILD_DIR=build-sanitize CMAKE_ARGS="-DOTEC_SANITIZE=ON -DOTEC_BENCHMARKS=OFF" scripts/setup.sh
+    # Any sanitizer report fails the test that caused it. The `learning` tests (how well PPO
+    # learns, minutes at -O1 with ASan) run in the plain suite only.
+    ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+      ctest --test-dir build-sanitize --output-on-failure -j "$(nproc)" -LE "long|learning"
+    ;;
+  *)
+    echo "usage: scripts/test.sh [--sanitize]" >&2
+    exit 2
+    ;;
+esac

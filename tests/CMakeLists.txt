@@ -12,5 +12,7 @@ add_dependencies(otec_tests otec-crl)
 # them (-LE long), ctest --test-dir build -L long runs them.
 # `-w NoTests` fails a ctest entry whose filter matches no test case (a name with ';' would be
 # split by CMake and silently run nothing), so every registered test really runs.
-catch_discover_tests(otec_tests TEST_SPEC "~[long]" EXTRA_ARGS -w NoTests)
+catch_discover_tests(otec_tests TEST_SPEC "~[long]~[learning]" EXTRA_ARGS -w NoTests)
+# Learning-quality runs (seconds here, minutes under the sanitizers, which skip them: -LE learning).
+catch_discover_tests(otec_tests TEST_SPEC "[learning]~[long]" EXTRA_ARGS -w NoTests PROPERTIES LABELS learning)
 catch_discover_tests(otec_tests TEST_SPEC "[long]" TEST_PREFIX "long:" EXTRA_ARGS -w NoTests PROPERTIES LABELS long)

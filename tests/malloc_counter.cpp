@@ -3,9 +3,9 @@
 #include <cstdlib>
 
 #if defined(__SANITIZE_ADDRESS__)
-#define OTEC_MALLOC_COUNTER 0  // the sanitizer owns malloc
-#else
-#define OTEC_MALLOC_COUNTER 1
+// The sanitizer runtime's hook API (declared by hand: GCC does not install its header).
+extern "C" int __sanitizer_install_malloc_and_free_hooks(  // NOLINT(bugprone-reserved-identifier)
+    void (*malloc_hook)(const volatile void*, std::size_t), void (*free_hook)(const volatile void*));
 #endif
 
 namespace {
@@ -13,7 +13,15 @@ thread_local bool counting = false;
 thread_local std::size_t allocations = 0;
 }  // namespace
 
-#if OTEC_MALLOC_COUNTER
+#if defined(__SANITIZE_ADDRESS__)
+// AddressSanitizer owns malloc; its allocator reports every allocation to this hook instead.
+namespace {
+void on_malloc(const volatile void* /*pointer*/, std::size_t /*size*/) {
+  if (counting) ++allocations;
+}
+void on_free(const volatile void* /*pointer*/) {}
+}  // namespace
+#else
 extern "C" void* __libc_malloc(std::size_t size);  // NOLINT(bugprone-reserved-identifier): glibc's own
 
 // NOLINTNEXTLINE(bugprone-reserved-identifier,cert-dcl58-cpp): interposes the C library's malloc
@@ -26,11 +34,14 @@ extern "C" void* malloc(std::size_t size) {
 namespace otec::test {
 
 CountMallocs::CountMallocs() {
+#if defined(__SANITIZE_ADDRESS__)
+  static const bool installed = __sanitizer_install_malloc_and_free_hooks(on_malloc, on_free) != 0;
+  (void)installed;
+#endif
   allocations = 0;
   counting = true;
 }
 CountMallocs::~CountMallocs() { counting = false; }
 std::size_t CountMallocs::count() const { return allocations; }
-bool malloc_counting_supported() { return OTEC_MALLOC_COUNTER != 0; }
 
 }  // namespace otec::test

@@ -1,6 +1,6 @@
 #pragma once
 // Counts heap allocations on the calling thread while a scope is active, by interposing
-// malloc in the test binary (glibc). Eigen's own EIGEN_RUNTIME_NO_MALLOC check is an
+// malloc in the test binary (glibc), or through AddressSanitizer's allocator hooks. Eigen's own EIGEN_RUNTIME_NO_MALLOC check is an
 // assertion, compiled out of Release builds; this counter is not.
 #include <cstddef>
 
@@ -14,7 +14,5 @@ class CountMallocs {
   CountMallocs& operator=(const CountMallocs&) = delete;
   std::size_t count() const;
 };
-
-bool malloc_counting_supported();
 
 }  // namespace otec::test

@@ -14,7 +14,6 @@ namespace {
 
 const std::string kPaper = std::string(OTEC_SOURCE_DIR) + "/configs/paper.yaml";
 
-
 }  // namespace
 
 TEST_CASE("regimes prints the Table III analogue and writes regimes.csv and the features", "[cli][regimes]") {

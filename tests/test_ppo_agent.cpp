@@ -78,10 +78,6 @@ TEST_CASE("a run is bit-reproducible from its seed, and another seed differs", "
 }
 
 TEST_CASE("the update loop does not allocate", "[rl][ppo][performance]") {
-  if (!otec::test::malloc_counting_supported()) {
-    WARN("not checked: malloc is owned by the sanitizer in this build");
-    return;
-  }
   const Config config = load_config(kSource + "/configs/paper.yaml");
   RegimeSplit split = tiny_split();
   PpoAgent agent(4, config.network, config.ppo, 42);  // the paper's 2 × 256 network, batch 64

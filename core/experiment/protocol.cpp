@@ -1,5 +1,6 @@
 #include "core/experiment/protocol.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/common/errors.hpp"
@@ -22,6 +23,14 @@ ExperimentData prepare_experiment(const Config& config) {
   for (const auto& regime : data.regimes) {
     data.train.push_back(make_split(regime, Split::train));
     data.eval.push_back(make_split(regime, Split::eval));
+    for (const RegimeSplit* split : {&data.train.back(), &data.eval.back()}) {
+      const bool finite = split->observations.allFinite() && std::all_of(split->dt_hat.begin(), split->dt_hat.end(),
+                                                                         [](double v) { return std::isfinite(v); });
+      if (!finite) {
+        throw InputError("regime " + regime.config.name +
+                         ": non-finite features after standardization (check the SST values and delta_t_scale)");
+      }
+    }
     data.oracle_train.push_back(mean_oracle_reward(data.train.back(), config.env));
     data.oracle_eval.push_back(mean_oracle_reward(data.eval.back(), config.env));
     data.random_eval.push_back(mean_random_reward(data.eval.back(), config.env));

@@ -107,7 +107,8 @@ CalendarDate parse_iso_date(const std::string& text) {
   char dash1 = 0, dash2 = 0;
   std::istringstream in(text);
   in >> d.year >> dash1 >> d.month >> dash2 >> d.day;
-  if (!in || dash1 != '-' || dash2 != '-' || d.month < 1 || d.month > 12 || d.day < 1 || d.day > 31) {
+  if (!in || dash1 != '-' || dash2 != '-' || d.year < -9999 || d.year > 9999 || d.month < 1 || d.month > 12 ||
+      d.day < 1 || d.day > 31) {
     throw std::invalid_argument("'" + text + "' is not a date of the form YYYY-MM-DD");
   }
   return d;
@@ -145,8 +146,10 @@ CalendarDate CfTimeAxis::decode(double value) const {
   if (!std::isfinite(value)) throw std::invalid_argument("time value is not finite");
   const double seconds = value * seconds_per_unit_ + origin_seconds_;
   // Half a second of slack absorbs float rounding of values stored as float days.
-  const auto days = static_cast<long long>(std::floor((seconds + 0.5) / 86400.0));
-  return from_day_number(calendar_, origin_day_ + days);
+  const double days = std::floor((seconds + 0.5) / 86400.0);
+  // ±10^7 days (27,000 years) keeps every calendar inside std::chrono's year range.
+  if (!(std::abs(days) <= 1e7)) throw std::invalid_argument("time value " + std::to_string(value) + " is out of range");
+  return from_day_number(calendar_, origin_day_ + static_cast<long long>(days));
 }
 
 }  // namespace otec

@@ -3,12 +3,14 @@
 #include <filesystem>
 
 #include "core/common/errors.hpp"
+#include "core/sst/classic_header.hpp"
 
 namespace otec {
 
 NcFile::NcFile(const std::string& path) : path_(path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw InputError(path + ": no such file");
+  check_classic_header(path);
   const int status = nc_open(path.c_str(), NC_NOWRITE, &ncid_);
   if (status != NC_NOERR) {
     ncid_ = -1;

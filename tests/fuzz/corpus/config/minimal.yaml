@@ -1,0 +1,1 @@
+data: {sst: {files: x.nc}}
