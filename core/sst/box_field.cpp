@@ -5,6 +5,8 @@
 #include <memory>
 #include <numeric>
 
+#include "core/common/errors.hpp"
+#include "core/common/format.hpp"
 #include "core/sst/netcdf_file.hpp"
 
 namespace otec {
@@ -90,6 +92,15 @@ BoxField read_box(const SstCatalog& catalog, const RegionConfig& region, const s
   const auto [jmin, jmax] = std::minmax_element(lons.indices.begin(), lons.indices.end());
   const std::size_t rows = *imax - *imin + 1;
   const std::size_t cols = *jmax - *jmin + 1;
+  // 2^28 values (2 GiB) per regime box; more is a misconfigured region or a corrupt file.
+  constexpr double kMaxBoxValues = 268'435'456.0;
+  const double cells = static_cast<double>(steps.size()) * static_cast<double>(rows) * static_cast<double>(cols);
+  if (cells > kMaxBoxValues) {
+    throw InputError("the region lat [" + format_double(region.lat[0]) + ", " + format_double(region.lat[1]) +
+                     "], lon [" + format_double(region.lon[0]) + ", " + format_double(region.lon[1]) + "] selects " +
+                     std::to_string(static_cast<long long>(cells)) +
+                     " cell-steps, more than 268 million: narrow the box or the months");
+  }
   std::vector<double> slab;
   box.values.reserve(steps.size() * lats.indices.size() * lons.indices.size());
 

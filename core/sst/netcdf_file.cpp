@@ -100,9 +100,15 @@ std::optional<std::vector<double>> NcFile::numeric_attribute(int varid, const st
   return values;
 }
 
-std::vector<double> NcFile::read_all_doubles(int varid) const {
+std::vector<double> NcFile::read_all_doubles(int varid, std::size_t max_values) const {
   std::size_t total = 1;
-  for (const auto& d : variable_dimensions(varid)) total *= d.length;
+  for (const auto& d : variable_dimensions(varid)) {
+    if (d.length != 0 && total > max_values / d.length) {
+      throw InputError(path_ + ": variable " + variable_name(varid) + " has more than " + std::to_string(max_values) +
+                       " values, more than this reader accepts (corrupt file?)");
+    }
+    total *= d.length;
+  }
   std::vector<double> values(total);
   if (total > 0) check(nc_get_var_double(ncid_, varid, values.data()), "reading variable " + variable_name(varid));
   return values;

@@ -36,7 +36,9 @@ class NcFile {
   std::optional<std::vector<double>> numeric_attribute(int varid, const std::string& name,
                                                        nc_type* stored_type = nullptr) const;
 
-  std::vector<double> read_all_doubles(int varid) const;
+  // The whole variable; throws InputError if it holds more than `max_values` (a guard against
+  // corrupt files that declare absurd sizes).
+  std::vector<double> read_all_doubles(int varid, std::size_t max_values = std::size_t{1} << 28) const;
   // Reads a hyperslab (start/count per dimension of the variable) as double.
   void read_slab(int varid, const std::vector<std::size_t>& start, const std::vector<std::size_t>& count,
                  double* out) const;

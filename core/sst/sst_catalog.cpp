@@ -14,6 +14,10 @@
 namespace otec {
 namespace {
 
+// A coordinate or time axis longer than this is a corrupt file (a 1 km global grid has 36,000
+// longitudes; hourly data for a century, 876,600 steps).
+constexpr std::size_t kMaxAxisLength = 10'000'000;
+
 namespace fs = std::filesystem;
 
 std::string normalized(const std::string& text) {
@@ -99,7 +103,7 @@ std::vector<CalendarDate> decode_times(const NcFile& file, int varid) {
   std::vector<CalendarDate> dates;
   try {
     const CfTimeAxis axis(units, calendar);
-    for (double value : file.read_all_doubles(varid)) dates.push_back(axis.decode(value));
+    for (double value : file.read_all_doubles(varid, kMaxAxisLength)) dates.push_back(axis.decode(value));
   } catch (const std::invalid_argument& e) {
     throw InputError(file.path() + ": time coordinate " + name + ": " + e.what());
   }
@@ -149,10 +153,10 @@ FileContents read_file_structure(const std::string& path, const std::string& req
     const int position = static_cast<int>(i);
     if (axis == Axis::lat && layout.lat_dim < 0) {
       layout.lat_dim = position;
-      out.lat = file.read_all_doubles(*coord);
+      out.lat = file.read_all_doubles(*coord, kMaxAxisLength);
     } else if (axis == Axis::lon && layout.lon_dim < 0) {
       layout.lon_dim = position;
-      out.lon = file.read_all_doubles(*coord);
+      out.lon = file.read_all_doubles(*coord, kMaxAxisLength);
     } else if (axis == Axis::time && layout.time_dim < 0) {
       layout.time_dim = position;
       out.file.dates = decode_times(file, *coord);
