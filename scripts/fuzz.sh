@@ -34,7 +34,7 @@ for target in config netcdf; do
   # Leaks are checked; a 2 GiB RSS limit catches memory that is really used. (netCDF-C mallocs
   # what a corrupt header claims before it finds the file too short; untouched, that is no use
   # of memory, so single allocations may be large.)
-  if ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=tests/fuzz/lsan.supp "$build/tests/fuzz/fuzz_$target" -max_total_time="$seconds" -rss_limit_mb=2048 \
+  if ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=tests/lsan.supp:print_suppressions=0 "$build/tests/fuzz/fuzz_$target" -max_total_time="$seconds" -rss_limit_mb=2048 \
     -malloc_limit_mb=16384 -timeout=10 -print_final_stats=1 -artifact_prefix="$build/crash-$target-" \
     "$work" "tests/fuzz/corpus/$target" >"$log" 2>&1; then
     result="no crash"
