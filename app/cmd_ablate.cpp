@@ -6,6 +6,7 @@
 #include "app/sweep_command.hpp"
 #include "core/common/format.hpp"
 #include "core/experiment/results_csv.hpp"
+#include "core/experiment/results_io.hpp"
 
 namespace otec::app {
 namespace {
@@ -16,7 +17,7 @@ int run_ablate(const SweepOptions& options) {
     config.experiment.methods = {"ppo_ewc"};
     if (!lambdas_given) config.experiment.lambda = config.experiment.ablation_lambda;
   });
-  const auto complete = r.complete_runs();
+  const auto complete = complete_runs(r.runs);
   const std::string& first = r.data.regimes[r.tasks.front()].config.name;
   const std::string& last = r.data.regimes[r.tasks.back()].config.name;
   if (!complete.empty()) {

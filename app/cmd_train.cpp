@@ -6,13 +6,14 @@
 #include "app/sweep_command.hpp"
 #include "core/common/format.hpp"
 #include "core/experiment/results_csv.hpp"
+#include "core/experiment/results_io.hpp"
 
 namespace otec::app {
 namespace {
 
 int run_train(const SweepOptions& options) {
   const SweepOutcome r = run_sweep_command(options, "", nullptr);
-  const auto complete = r.complete_runs();
+  const auto complete = complete_runs(r.runs);
   if (!complete.empty()) {
     std::cout << "Table IV analogue: average reward per step on each regime's eval split after training through "
               << r.data.regimes[r.tasks.back()].config.name << " (mean ± std over seeds)\n\n"

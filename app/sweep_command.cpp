@@ -141,14 +141,6 @@ int report_run_statuses(const std::vector<RunResult>& runs, const SweepOptions& 
 
 }  // namespace
 
-std::vector<RunResult> SweepOutcome::complete_runs() const {
-  std::vector<RunResult> complete;
-  for (const auto& run : runs) {
-    if (run.complete()) complete.push_back(run);
-  }
-  return complete;
-}
-
 void add_sweep_options(CLI::App& sub, SweepOptions& options, bool with_methods) {
   sub.add_option("--out", options.out,
                  with_methods ? "output directory (default: results/<name>)"

@@ -30,7 +30,6 @@ struct SweepOutcome {
   std::filesystem::path out;
   double seconds = 0.0;
   int exit_status = 0;  // 0 all complete, 1 a run failed, 130 interrupted
-  std::vector<RunResult> complete_runs() const;
 };
 
 // Registers --out, --tasks, --force, the run selection and --set on `sub`.

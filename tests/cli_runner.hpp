@@ -22,6 +22,11 @@ CliResult run_shell(const std::string& command_line);
 // (Catch2 checks, so call it inside a test case).
 void expect_input_error(const CliResult& r, const std::string& needle);
 
+// The result files train/ablate/merge write (DESIGN §7) and runs.csv, the run statuses.
+inline constexpr const char* kResultFiles[] = {
+    "config.resolved.yaml",     "regimes.csv",         "rewards.csv", "forgetting.csv",
+    "stability_plasticity.csv", "learning_curves.csv", "summary.csv", "runs.csv"};
+
 // A whole file as bytes ("" if it cannot be read), and text split into lines.
 std::string slurp(const std::filesystem::path& path);
 std::vector<std::string> lines(const std::string& text);

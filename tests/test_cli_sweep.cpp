@@ -18,9 +18,6 @@ namespace {
 
 const std::string kSource = OTEC_SOURCE_DIR;
 const std::string kSmoke = kSource + "/configs/smoke.yaml";
-const char* const kFiles[] = {"config.resolved.yaml",     "regimes.csv",         "rewards.csv", "forgetting.csv",
-                              "stability_plasticity.csv", "learning_curves.csv", "summary.csv"};
-
 // The rows of `method,lambda,` with that prefix removed.
 std::set<std::string> rows_of(const std::vector<std::string>& rows, const std::string& prefix) {
   std::set<std::string> out;
@@ -31,7 +28,7 @@ std::set<std::string> rows_of(const std::vector<std::string>& rows, const std::s
 }
 
 void require_same_files(const std::filesystem::path& a, const std::filesystem::path& b) {
-  for (const char* file : kFiles) {
+  for (const char* file : otec::test::kResultFiles) {
     INFO(file);
     REQUIRE(std::filesystem::exists(a / file));
     CHECK(slurp(a / file) == slurp(b / file));

@@ -18,9 +18,6 @@ using otec::test::TempDir;
 namespace {
 
 const std::string kSmoke = std::string(OTEC_SOURCE_DIR) + "/configs/smoke.yaml";
-const char* const kFiles[] = {"config.resolved.yaml",     "regimes.csv",         "rewards.csv", "forgetting.csv",
-                              "stability_plasticity.csv", "learning_curves.csv", "summary.csv"};
-
 }  // namespace
 
 TEST_CASE("train writes every file of DESIGN §7 with full matrices, the same bytes on 1 or 2 threads",
@@ -32,7 +29,7 @@ TEST_CASE("train writes every file of DESIGN §7 with full matrices, the same by
   REQUIRE(one.status == 0);
   const auto two = run_cli("-q train " + kSmoke + flags + "--threads 2 --out " + dir.file("two"));
   REQUIRE(two.status == 0);
-  for (const char* file : kFiles) {
+  for (const char* file : otec::test::kResultFiles) {
     INFO(file);
     REQUIRE(std::filesystem::exists(dir.path() / "one" / file));
     CHECK(slurp(dir.path() / "one" / file) == slurp(dir.path() / "two" / file));
@@ -148,7 +145,7 @@ TEST_CASE("paper config: 1 and 2 threads give identical bytes, eval reproduces t
   REQUIRE(one.status == 0);
   const auto two = run_cli("-q train " + paper + " --threads 2 --out " + dir.file("two"));
   REQUIRE(two.status == 0);
-  for (const char* file : kFiles) {
+  for (const char* file : otec::test::kResultFiles) {
     INFO(file);
     CHECK(slurp(dir.path() / "one" / file) == slurp(dir.path() / "two" / file));
   }

@@ -22,9 +22,6 @@ namespace fs = std::filesystem;
 const std::string kSource = OTEC_SOURCE_DIR;
 const std::string kSmoke = kSource + "/configs/smoke.yaml";
 const std::string kBin = OTEC_CRL_BIN;
-const char* const kFiles[] = {"config.resolved.yaml",     "regimes.csv",         "rewards.csv", "forgetting.csv",
-                              "stability_plasticity.csv", "learning_curves.csv", "summary.csv", "runs.csv"};
-
 // Every file below `dir` (relative path → bytes).
 std::map<std::string, std::string> snapshot(const fs::path& dir) {
   std::map<std::string, std::string> files;
@@ -70,7 +67,7 @@ TEST_CASE("an interrupted sweep resumes to the bytes of an uninterrupted one", "
   const auto last = run_cli("-q train " + kSmoke + flags + " --out " + cut + " --resume");
   INFO(last.err);
   REQUIRE(last.status == 0);
-  for (const char* file : kFiles) {
+  for (const char* file : otec::test::kResultFiles) {
     INFO(file);
     CHECK(slurp(fs::path(cut) / file) == slurp(dir.path() / "whole" / file));
   }

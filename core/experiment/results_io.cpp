@@ -159,13 +159,18 @@ ResultSet load_results(const std::filesystem::path& dir) {
   return set;
 }
 
-void write_result_files(const std::filesystem::path& out, const std::string& config_yaml,
-                        const std::string& regimes_text, const std::vector<RunResult>& runs, const ExperimentData& data,
-                        double sp_alpha) {
+std::vector<RunResult> complete_runs(const std::vector<RunResult>& runs) {
   std::vector<RunResult> complete;
   for (const auto& run : runs) {
     if (run.complete()) complete.push_back(run);
   }
+  return complete;
+}
+
+void write_result_files(const std::filesystem::path& out, const std::string& config_yaml,
+                        const std::string& regimes_text, const std::vector<RunResult>& runs, const ExperimentData& data,
+                        double sp_alpha) {
+  const std::vector<RunResult> complete = complete_runs(runs);
   write_file_atomically(out / "config.resolved.yaml", config_yaml);
   write_file_atomically(out / "regimes.csv", regimes_text);
   write_file_atomically(out / "rewards.csv", rewards_csv(complete, data));
