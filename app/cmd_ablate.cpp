@@ -13,10 +13,12 @@ namespace {
 
 int run_ablate(const SweepOptions& options) {
   const bool lambdas_given = !options.selection.lambdas.empty();
-  const SweepOutcome r = run_sweep_command(options, "ablation", [lambdas_given](Config& config) {
+  const ConfigAdjustment adjust = [lambdas_given](Config& config) {
     config.experiment.methods = {"ppo_ewc"};
     if (!lambdas_given) config.experiment.lambda = config.experiment.ablation_lambda;
-  });
+  };
+  if (options.list_runs) return list_sweep_runs(options, adjust);
+  const SweepOutcome r = run_sweep_command(options, "ablation", adjust);
   const auto complete = complete_runs(r.runs);
   const std::string& first = r.data.regimes[r.tasks.front()].config.name;
   const std::string& last = r.data.regimes[r.tasks.back()].config.name;

@@ -12,6 +12,7 @@ namespace otec::app {
 namespace {
 
 int run_train(const SweepOptions& options) {
+  if (options.list_runs) return list_sweep_runs(options, nullptr);
   const SweepOutcome r = run_sweep_command(options, "", nullptr);
   const auto complete = complete_runs(r.runs);
   if (!complete.empty()) {

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <fstream>
+#include <iostream>
 #include <mutex>
 #include <sstream>
 
@@ -14,6 +15,7 @@
 #include "core/common/errors.hpp"
 #include "core/experiment/checkpoint.hpp"
 #include "core/experiment/regime_report.hpp"
+#include "core/experiment/results_csv.hpp"
 #include "core/experiment/results_io.hpp"
 #include "core/experiment/sweep.hpp"
 
@@ -139,6 +141,31 @@ int report_run_statuses(const std::vector<RunResult>& runs, const SweepOptions& 
   return 0;
 }
 
+// The config with the flags applied and the runs of this command line's shard.
+struct SweepPlan {
+  Config config;
+  std::vector<RunSpec> specs;
+  std::size_t matrix_size = 0;
+  Shard shard;
+};
+
+SweepPlan plan_sweep(const SweepOptions& options, const ConfigAdjustment& adjust) {
+  SweepPlan plan;
+  plan.config = load_config(options.config, options.overrides);
+  apply_run_selection(options.selection, plan.config);
+  if (adjust) adjust(plan.config);
+  plan.shard = options.selection.shard.empty() ? Shard{} : parse_shard(options.selection.shard);
+  const auto matrix =
+      run_matrix(plan.config.experiment.methods, plan.config.experiment.lambda, plan.config.experiment.seeds);
+  plan.matrix_size = matrix.size();
+  plan.specs = select_shard(matrix, plan.shard);
+  if (plan.specs.empty()) {
+    throw InputError("--shard " + options.selection.shard + ": selects no run of the " + std::to_string(matrix.size()) +
+                     " in the run matrix");
+  }
+  return plan;
+}
+
 }  // namespace
 
 void add_sweep_options(CLI::App& sub, SweepOptions& options, bool with_methods) {
@@ -150,25 +177,28 @@ void add_sweep_options(CLI::App& sub, SweepOptions& options, bool with_methods) 
   sub.add_flag("--resume", options.resume,
                "continue the runs in --out from their last task checkpoints (same config and flags)")
       ->excludes("--force");
+  sub.add_flag("--list-runs", options.list_runs,
+               "print the runs these flags select (with --shard, that shard's) as CSV method,lambda,seed,run "
+               "and train nothing");
   add_run_selection_options(sub, options.selection, with_methods);
   add_set_option(sub, options.overrides);
 }
 
+int list_sweep_runs(const SweepOptions& options, const ConfigAdjustment& adjust) {
+  std::cout << run_list_csv(plan_sweep(options, adjust).specs);
+  return 0;
+}
+
 SweepOutcome run_sweep_command(const SweepOptions& options, const std::string& default_subdirectory,
-                               const std::function<void(Config&)>& adjust) {
+                               const ConfigAdjustment& adjust) {
   namespace fs = std::filesystem;
+  SweepPlan plan = plan_sweep(options, adjust);
   SweepOutcome outcome;
-  Config& config = outcome.config;
-  config = load_config(options.config, options.overrides);
-  apply_run_selection(options.selection, config);
-  if (adjust) adjust(config);
-  const Shard shard = options.selection.shard.empty() ? Shard{} : parse_shard(options.selection.shard);
-  const auto matrix = run_matrix(config.experiment.methods, config.experiment.lambda, config.experiment.seeds);
-  const auto specs = select_shard(matrix, shard);
-  if (specs.empty()) {
-    throw InputError("--shard " + options.selection.shard + ": selects no run of the " + std::to_string(matrix.size()) +
-                     " in the run matrix");
-  }
+  outcome.config = std::move(plan.config);
+  const Config& config = outcome.config;
+  const std::vector<RunSpec>& specs = plan.specs;
+  const Shard& shard = plan.shard;
+  const std::size_t matrix_size = plan.matrix_size;
   outcome.out = options.out.empty() ? fs::path("results") / config.name / default_subdirectory : fs::path(options.out);
   const fs::path& out = outcome.out;
   const std::string config_yaml = resolved_config_yaml(config);
@@ -198,7 +228,7 @@ SweepOutcome run_sweep_command(const SweepOptions& options, const std::string& d
   for (const auto& point : resume) done_before += point ? point->history.rewards.size() : 0;
   spdlog::info(
       "{} runs x {} tasks on {} thread(s) -> {}{}{}", specs.size(), outcome.tasks.size(), threads, out.string(),
-      shard.count > 1 ? " (shard " + options.selection.shard + " of " + std::to_string(matrix.size()) + " runs)" : "",
+      shard.count > 1 ? " (shard " + options.selection.shard + " of " + std::to_string(matrix_size) + " runs)" : "",
       options.resume ? "; resuming, " + std::to_string(done_before) + " task(s) already done" : "");
 
   CheckpointWriter checkpoints(staging.directory());

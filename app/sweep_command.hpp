@@ -17,7 +17,8 @@ struct SweepOptions {
   std::string out;  // empty: results/<name>, plus `default_subdirectory`
   std::string tasks;
   bool force = false;
-  bool resume = false;  // continue the runs in --out from their last task checkpoints
+  bool resume = false;     // continue the runs in --out from their last task checkpoints
+  bool list_runs = false;  // print the (sharded) run matrix as CSV and run nothing
   RunSelection selection;
   std::vector<std::string> overrides;
 };
@@ -35,10 +36,16 @@ struct SweepOutcome {
 // Registers --out, --tasks, --force, the run selection and --set on `sub`.
 void add_sweep_options(CLI::App& sub, SweepOptions& options, bool with_methods);
 
-// `adjust` sets what the command fixes (ablate: methods and λ) after the flags are applied.
+// What the command fixes (ablate: methods and λ), applied after the flags.
+using ConfigAdjustment = std::function<void(Config&)>;
+
 // Failed and interrupted runs are reported on stderr; the caller prints its table and returns
 // exit_status.
 SweepOutcome run_sweep_command(const SweepOptions& options, const std::string& default_subdirectory,
-                               const std::function<void(Config&)>& adjust);
+                               const ConfigAdjustment& adjust);
+
+// --list-runs: the runs this command line would train (its shard's, with --shard) as CSV on
+// stdout, `method,lambda,seed,run` (run: the checkpoint folder); reads no data. Returns 0.
+int list_sweep_runs(const SweepOptions& options, const ConfigAdjustment& adjust);
 
 }  // namespace otec::app

@@ -1,12 +1,19 @@
 #!/usr/bin/env bash
 # Installs the Debian packages otec-crl needs (only those missing), then configures and
 # builds into build/. Idempotent: takes seconds when everything is already there.
-#   BUILD_DIR=build  CMAKE_ARGS="..."  scripts/setup.sh
+#   BUILD_DIR=build  CMAKE_ARGS="..."  scripts/setup.sh [--slurm]
+# --slurm also installs Slurm and munge (slurm-wlm, munge) for the real-Slurm test and
+# scripts/local_slurm.sh; no daemon is started or enabled.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(cmake g++ libeigen3-dev libnetcdf-dev libcli11-dev libspdlog-dev libyaml-cpp-dev catch2
           libbenchmark-dev netcdf-bin ferret-datasets python3-matplotlib)
+case "${1:-}" in
+  "") ;;
+  --slurm) packages+=(slurm-wlm munge) ;;
+  *) echo "usage: scripts/setup.sh [--slurm]" >&2; exit 2 ;;
+esac
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -16,3 +16,9 @@ catch_discover_tests(otec_tests TEST_SPEC "~[long]~[learning]" EXTRA_ARGS -w NoT
 # Learning-quality runs (seconds here, minutes under the sanitizers, which skip them: -LE learning).
 catch_discover_tests(otec_tests TEST_SPEC "[learning]~[long]" EXTRA_ARGS -w NoTests PROPERTIES LABELS learning)
 catch_discover_tests(otec_tests TEST_SPEC "[long]" TEST_PREFIX "long:" EXTRA_ARGS -w NoTests PROPERTIES LABELS long)
+
+# scripts/slurm_sweep.sh on a real single-node Slurm that the test starts and stops itself
+# (label `slurm`); exit 77, shown by ctest as skipped, when Slurm is not installed.
+add_test(NAME slurm:sweep_on_a_real_cluster
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/test_slurm_sweep.sh $<TARGET_FILE:otec-crl>)
+set_tests_properties(slurm:sweep_on_a_real_cluster PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 900)

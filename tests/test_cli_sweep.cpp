@@ -27,6 +27,13 @@ std::set<std::string> rows_of(const std::vector<std::string>& rows, const std::s
   return out;
 }
 
+// `text` as one shell word.
+std::string shell_quoted(const std::string& text) {
+  std::string quoted = "'";
+  for (char c : text) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
 void require_same_files(const std::filesystem::path& a, const std::filesystem::path& b) {
   for (const char* file : otec::test::kResultFiles) {
     INFO(file);
@@ -54,7 +61,7 @@ TEST_CASE("ablate gives a row set per λ and its λ = 0 rows equal train --metho
   const auto train = run_cli("-q train " + kSmoke + " --methods ppo --seeds 1,2 --out " + dir.file("ppo"));
   REQUIRE(train.status == 0);
   const auto ppo = rows_of(lines(slurp(dir.path() / "ppo/rewards.csv")), "ppo,0,");
-  CHECK(ppo.size() == 2 * 4 * 4);
+  CHECK(ppo.size() == std::size_t{2} * 4 * 4);
   CHECK(rows_of(rewards, "ppo_ewc,0,") == ppo);
   CHECK(rows_of(rewards, "ppo_ewc,50,") != ppo);
   const auto ppo_curves = rows_of(lines(slurp(dir.path() / "ppo/learning_curves.csv")), "ppo,0,");
@@ -131,16 +138,110 @@ TEST_CASE("shard values that select nothing or make no sense are status-2 errors
   CHECK_FALSE(std::filesystem::exists(dir.path() / "o"));
 }
 
+TEST_CASE("train and ablate --list-runs print the run matrix (or a shard of it) as CSV and train nothing",
+          "[cli][shard]") {
+  TempDir dir;
+  const auto all = run_cli("train " + kSmoke + " --methods ppo,ppo_ewc --lambda 0,50 --seeds 1,2 --list-runs");
+  INFO(all.err);
+  REQUIRE(all.status == 0);
+  CHECK(all.out ==
+        "method,lambda,seed,run\nppo,0,1,ppo_l0_s1\nppo,0,2,ppo_l0_s2\nppo_ewc,0,1,ppo_ewc_l0_s1\n"
+        "ppo_ewc,0,2,ppo_ewc_l0_s2\nppo_ewc,50,1,ppo_ewc_l50_s1\nppo_ewc,50,2,ppo_ewc_l50_s2\n");
+  const auto shard =
+      run_cli("train " + kSmoke + " --methods ppo,ppo_ewc --lambda 0,50 --seeds 1,2 --shard 2/4 --list-runs");
+  // Run-matrix order ppo s1, ppo s2, ewc0 s1, ewc0 s2, ewc50 s1, ewc50 s2: shard 2/4 holds runs 2 and 6.
+  CHECK(shard.out == "method,lambda,seed,run\nppo,0,2,ppo_l0_s2\nppo_ewc,50,2,ppo_ewc_l50_s2\n");
+  // ablate lists its own matrix: PPO+EWC over experiment.ablation_lambda.
+  const auto ablate = run_shell("cd " + dir.path().string() + " && " + OTEC_CRL_BIN + " ablate " + kSmoke +
+                                " --seeds 3 --set experiment.ablation_lambda=[0,7] --list-runs");
+  CHECK(ablate.out == "method,lambda,seed,run\nppo_ewc,0,3,ppo_ewc_l0_s3\nppo_ewc,7,3,ppo_ewc_l7_s3\n");
+  CHECK(std::filesystem::is_empty(dir.path()));
+  otec::test::expect_input_error(run_cli("train " + kSmoke + " --seeds x --list-runs"), "--seeds");
+}
+
+// The stand-in sbatch runs each job script at once by its #! line; the real-Slurm test is
+// tests/slurm/test_slurm_sweep.sh (ctest label slurm).
 TEST_CASE("scripts/slurm_sweep.sh: an array of shards and a merge give the unsharded bytes", "[cli][slurm]") {
   TempDir dir;
-  const std::string flags = " --lambda 0,50 --seeds 1,2 --tasks T1,T2";
-  REQUIRE(run_cli("-q ablate " + kSmoke + flags + " --out " + dir.file("whole")).status == 0);
-  const auto r = run_shell("OTEC_CRL=" OTEC_CRL_BIN " SBATCH=" + kSource + "/tests/fake_sbatch.sh CPUS=1 " + kSource +
-                           "/scripts/slurm_sweep.sh -n 3 -c ablate -o " + dir.file("sweep") + " " + kSmoke + flags);
-  INFO(r.err);
-  REQUIRE(r.status == 0);
-  CHECK(r.out.find("3 shards of ablate") != std::string::npos);
-  require_same_files(dir.path() / "whole", dir.path() / "sweep/merged");
-  const auto bad = run_shell(kSource + "/scripts/slurm_sweep.sh -n x " + kSmoke);
-  CHECK(bad.status == 2);
+  const std::string env = "OTEC_CRL=" OTEC_CRL_BIN " SQUEUE=true SBATCH=" + kSource + "/tests/fake_sbatch.sh CPUS=1 ";
+  const std::string sweep = kSource + "/scripts/slurm_sweep.sh";
+
+  SECTION("with otec-crl flags, sbatch options and an output path of odd bytes, in the C locale") {
+    const std::string flags = " --lambda 0,50 --seeds 1,2 --tasks T1,T2";
+    REQUIRE(run_cli("-q ablate " + kSmoke + flags + " --out " + dir.file("whole")).status == 0);
+    const std::filesystem::path real_out = dir.path() / "sweep \xce\xbb $HOME %a 'q'\t\"x\"";
+    const auto r =
+        run_shell("cd " + dir.path().string() + " && LC_ALL=C FAKE_SBATCH_LOG=" + dir.file("calls") + " " + env +
+                  sweep + " -n 3 -c ablate -t 5 -A acct -q normal --mem 1G -p part" +
+                  " --sbatch-arg=--constraint=zen -o " + shell_quoted(real_out.string()) + " " + kSmoke + flags);
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    CHECK(r.out.find("shard(s) 1-3 of 3, otec-crl ablate") != std::string::npos);
+    require_same_files(dir.path() / "whole", real_out / "merged");
+    CHECK(std::filesystem::exists(real_out / "logs/shard_3.log"));
+    const auto calls = lines(slurp(dir.path() / "calls"));
+    REQUIRE(calls.size() == 2);
+    for (const auto& call : calls) {
+      for (const char* option : {"--time=5", "--account=acct", "--qos=normal", "--mem=1G", "--partition=part",
+                                 "--constraint=zen", "--open-mode=append"}) {
+        CHECK(call.find(option) != std::string::npos);
+      }
+    }
+    CHECK(calls[0].find("--array=1-3 --cpus-per-task=1") != std::string::npos);
+    CHECK(calls[1].find("--kill-on-invalid-dep=yes") != std::string::npos);
+    // The log folder's % is doubled for Slurm's filename patterns.
+    CHECK(calls[0].find("%%a 'q'\t\"x\"/logs/shard_%a.log") != std::string::npos);
+    // Nothing lands beside the output folder (the old --wrap quoting made a folder named `$`).
+    std::size_t entries = 0;
+    for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(dir.path())) ++entries;
+    CHECK(entries == 3);  // whole, the sweep folder, calls
+  }
+  SECTION("without any otec-crl flag") {
+    REQUIRE(run_cli("-q ablate " + kSmoke + " --out " + dir.file("whole")).status == 0);
+    const auto r = run_shell(env + sweep + " -n 2 -o " + dir.file("plain") + " " + kSmoke);
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    require_same_files(dir.path() / "whole", dir.path() / "plain/merged");
+    SECTION("--resubmit of a complete sweep submits nothing") {
+      const auto again = run_shell(env + sweep + " --resubmit " + dir.file("plain"));
+      CHECK(again.status == 0);
+      CHECK(again.out.find("nothing to resubmit") != std::string::npos);
+    }
+    SECTION("--resubmit reruns exactly the shard whose results are incomplete") {
+      std::filesystem::remove(dir.path() / "plain/shard_2/runs.csv");
+      std::filesystem::remove_all(dir.path() / "plain/merged");
+      const auto again = run_shell(env + sweep + " --resubmit " + dir.file("plain"));
+      INFO(again.err);
+      REQUIRE(again.status == 0);
+      CHECK(again.out.find("shard(s) 2 of 2 did not complete") != std::string::npos);
+      require_same_files(dir.path() / "whole", dir.path() / "plain/merged");
+    }
+  }
+}
+
+TEST_CASE("scripts/slurm_sweep.sh rejects bad options before it submits anything", "[cli][slurm]") {
+  TempDir dir;
+  const std::string sweep = "OTEC_CRL=" OTEC_CRL_BIN " SBATCH=false " + kSource + "/scripts/slurm_sweep.sh";
+  const std::pair<std::string, std::string> cases[] = {
+      {" -n x " + kSmoke, "-n x"},
+      {" -n 5 -c train " + kSmoke + " --methods ppo,ppo_ewc --lambda 50", "makes 4 run(s); use -n 4 or fewer"},
+      {" -c eval " + kSmoke, "-c eval"},
+      {" " + kSmoke + " --lambda x", "--lambda x"},
+      {" " + kSmoke + " --threads 3", "--threads is set by this script"},
+      {" -o " + dir.file("a\\\\b") + " " + kSmoke, "backslash"},
+      {" --bogus " + kSmoke, "unknown option --bogus"},
+      {" --resubmit " + dir.file("none"), "not a sweep folder"},
+      {" -n 2 --resubmit " + dir.file("none"), "--resubmit takes sbatch options only, not -n"},
+  };
+  for (const auto& [args, message] : cases) {
+    INFO(args);
+    const auto r = run_shell(sweep + args);
+    CHECK(r.status == 2);
+    CHECK(r.err.find(message) != std::string::npos);
+  }
+  CHECK(std::filesystem::is_empty(dir.path()));
+  const auto help = run_shell(sweep + " -h");
+  CHECK(help.status == 0);
+  CHECK(help.out.find("--resubmit OUT") != std::string::npos);
+  CHECK(help.out.find("set -euo") == std::string::npos);
 }

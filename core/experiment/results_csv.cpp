@@ -5,6 +5,7 @@
 #include "core/common/csv.hpp"
 #include "core/common/format.hpp"
 #include "core/common/text_table.hpp"
+#include "core/experiment/checkpoint.hpp"
 #include "core/experiment/metrics.hpp"
 
 namespace otec {
@@ -183,6 +184,12 @@ std::string ablation_table(const std::vector<RunResult>& runs, double sp_alpha) 
                    show(&RunMetrics::plasticity), show(&RunMetrics::j_sp), std::to_string(group.size())});
   }
   return table.render();
+}
+
+std::string run_list_csv(const std::vector<RunSpec>& specs) {
+  CsvTable csv({"method", "lambda", "seed", "run"});
+  for (const auto& spec : specs) csv.add(run_columns(spec).add(run_directory_name(spec)));
+  return csv.text();
 }
 
 std::string runs_csv(const std::vector<RunResult>& runs) {

@@ -14,6 +14,8 @@ std::string learning_curves_csv(const std::vector<RunResult>& runs, const Experi
 // mean, std (n − 1) and n over seeds, per method × λ × metric (× trained_through × task).
 std::string summary_csv(const std::vector<RunResult>& runs, const ExperimentData& data, double sp_alpha);
 
+// The runs of a run matrix (or shard): method, lambda, seed, run (its checkpoint folder).
+std::string run_list_csv(const std::vector<RunSpec>& specs);
 // runs.csv: method, lambda, seed, status (complete | failed | interrupted), tasks_done, error.
 std::string runs_csv(const std::vector<RunResult>& runs);
 // Table IV analogue: final reward per regime, mean ± std over seeds per method × λ.
