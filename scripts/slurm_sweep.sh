@@ -101,9 +101,10 @@ submit_sweep() {
   local tasks=$1 mode=$2 array merge
   array=$(submit "${sbatch_args[@]}" --array="$tasks" --cpus-per-task="$cpus" --job-name="otec-$command" \
     --open-mode=append --output="$(log_pattern 'shard_%a.log')" jobs/shard.sh "$mode")
+  printf 'shards %s %s\n' "$array" "$tasks" >>"$out/jobs/submitted"
   merge=$(submit "${sbatch_args[@]}" --dependency="afterok:$array" --kill-on-invalid-dep=yes --job-name=otec-merge \
     --open-mode=append --output="$(log_pattern merge.log)" jobs/merge.sh)
-  printf 'shards %s %s\nmerge %s\n' "$array" "$tasks" "$merge" >>"$out/jobs/submitted"
+  printf 'merge %s\n' "$merge" >>"$out/jobs/submitted"
   echo "submitted array job $array (shard(s) $tasks of $shards, otec-crl $command) and merge job $merge"
   echo "  watch:    squeue -j $array,$merge     logs: $out/logs/"
   echo "  results:  $out/merged (when merge job $merge has completed)"
