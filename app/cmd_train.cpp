@@ -34,6 +34,7 @@ Command add_train_command(CLI::App& app) {
       app.add_subcommand("train", "Train the run matrix (methods x lambda x seeds) sequentially over the regimes");
   sub->add_option("config", options->config, "experiment YAML file (e.g. configs/paper.yaml)")->required();
   add_sweep_options(*sub, *options, true);
+  sub->footer(methods_help());
   return {sub, [options] { return run_train(*options); }};
 }
 

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <thread>
 
+#include "core/cl/methods.hpp"
 #include "core/common/errors.hpp"
 #include "core/common/format.hpp"
 
@@ -86,12 +87,29 @@ Shard parse_shard(const std::string& text) {
   return shard;
 }
 
+std::vector<std::string> method_names() {
+  std::vector<std::string> names;
+  for (const auto& m : known_methods()) names.push_back(m.name);
+  return names;
+}
+
+std::string methods_help() {
+  std::string text = "Methods (--methods; strength λ and parameters in the config section named):\n";
+  for (const auto& m : known_methods()) {
+    text += "  " + m.name + std::string(16 - std::min<std::size_t>(15, m.name.size()), ' ') +
+            (m.section.empty() ? "" : "[" + m.section + "] ") + m.meaning + "\n";
+  }
+  return text;
+}
+
 void add_run_selection_options(CLI::App& sub, RunSelection& selection, bool with_methods) {
   if (with_methods)
-    sub.add_option("--methods", selection.methods, "methods: ppo,ppo_ewc (default: experiment.methods)");
+    sub.add_option("--methods", selection.methods,
+                   "methods, e.g. ppo,ppo_ewc,ppo_si (default: experiment.methods; the list is below)");
   sub.add_option("--lambda", selection.lambdas,
-                 with_methods ? "EWC strengths, e.g. 0,1000,5000 (default: experiment.lambda)"
-                              : "EWC strengths to sweep, e.g. 0,1000,5000,10000 (default: experiment.ablation_lambda)");
+                 with_methods ? "strengths of the regularized methods, e.g. 0,1000,5000 (default: experiment.lambda, "
+                                "or each method's own <section>.lambda)"
+                              : "strengths to sweep, e.g. 0,1000,5000,10000 (default: experiment.ablation_lambda)");
   sub.add_option("--seeds", selection.seeds, "seeds: a range 42-46 or a list 42,43 (default: experiment.seeds)");
   sub.add_option("--threads", selection.threads, "runs in parallel (default: all cores)")
       ->check(CLI::Validator(
@@ -106,7 +124,7 @@ void add_run_selection_options(CLI::App& sub, RunSelection& selection, bool with
 }
 
 void apply_run_selection(const RunSelection& selection, Config& config) {
-  if (!selection.methods.empty()) config.experiment.methods = parse_methods(selection.methods, {"ppo", "ppo_ewc"});
+  if (!selection.methods.empty()) config.experiment.methods = parse_methods(selection.methods, method_names());
   if (!selection.lambdas.empty()) config.experiment.lambda = parse_lambdas(selection.lambdas);
   if (!selection.seeds.empty()) config.experiment.seeds = parse_seeds(selection.seeds);
 }

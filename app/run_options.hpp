@@ -38,6 +38,10 @@ std::vector<T> select_shard(const std::vector<T>& runs, const Shard& shard) {
   return out;
 }
 
+// The names of the known methods, and a help paragraph with one line of meaning each.
+std::vector<std::string> method_names();
+std::string methods_help();
+
 void add_run_selection_options(CLI::App& sub, RunSelection& selection, bool with_methods);
 // Writes the flags into the config's experiment section, so config.resolved.yaml says what ran.
 void apply_run_selection(const RunSelection& selection, Config& config);

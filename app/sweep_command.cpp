@@ -155,8 +155,7 @@ SweepPlan plan_sweep(const SweepOptions& options, const ConfigAdjustment& adjust
   apply_run_selection(options.selection, plan.config);
   if (adjust) adjust(plan.config);
   plan.shard = options.selection.shard.empty() ? Shard{} : parse_shard(options.selection.shard);
-  const auto matrix =
-      run_matrix(plan.config.experiment.methods, plan.config.experiment.lambda, plan.config.experiment.seeds);
+  const auto matrix = run_matrix(plan.config);
   plan.matrix_size = matrix.size();
   plan.specs = select_shard(matrix, plan.shard);
   if (plan.specs.empty()) {

@@ -12,10 +12,13 @@ add_dependencies(otec_tests otec-crl)
 # them (-LE long), ctest --test-dir build -L long runs them.
 # `-w NoTests` fails a ctest entry whose filter matches no test case (a name with ';' would be
 # split by CMake and silently run nothing), so every registered test really runs.
-catch_discover_tests(otec_tests TEST_SPEC "~[long]~[learning]" EXTRA_ARGS -w NoTests)
+catch_discover_tests(otec_tests TEST_SPEC "~[long]~[learning]~[paper]" EXTRA_ARGS -w NoTests)
 # Learning-quality runs (seconds here, minutes under the sanitizers, which skip them: -LE learning).
 catch_discover_tests(otec_tests TEST_SPEC "[learning]~[long]" EXTRA_ARGS -w NoTests PROPERTIES LABELS learning)
 catch_discover_tests(otec_tests TEST_SPEC "[long]" TEST_PREFIX "long:" EXTRA_ARGS -w NoTests PROPERTIES LABELS long)
+# configs/paper.yaml against the committed results/paper (bytes of the optimized build on this
+# machine's CPU; the sanitizer build at -O1 rounds differently and skips it: -LE paper).
+catch_discover_tests(otec_tests TEST_SPEC "[paper]~[long]" EXTRA_ARGS -w NoTests PROPERTIES LABELS paper)
 
 # scripts/slurm_sweep.sh on a real single-node Slurm that the test starts and stops itself
 # (label `slurm`); exit 77, shown by ctest as skipped, when Slurm is not installed.

@@ -53,4 +53,9 @@ CliResult run_shell(const std::string& command_line) {
   return r;
 }
 
+CliResult interrupt_when(const std::string& args, const std::string& marker, const std::string& signal) {
+  return run_shell(std::string(OTEC_CRL_BIN) + " " + args + " & pid=$!; while [ ! -e " + marker +
+                   " ] && kill -0 $pid 2>/dev/null; do sleep 0.01; done; kill -" + signal + " $pid; wait $pid");
+}
+
 }  // namespace otec::test

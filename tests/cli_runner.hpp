@@ -17,6 +17,9 @@ struct CliResult {
 CliResult run_cli(const std::string& args);
 // A shell command line (sh -c), e.g. a script of scripts/.
 CliResult run_shell(const std::string& command_line);
+// Starts the binary with `args`, waits until the file `marker` exists (or the process ended),
+// sends `signal` (INT, TERM) and returns the exit status and output.
+CliResult interrupt_when(const std::string& args, const std::string& marker, const std::string& signal);
 
 // Status 2, one error line naming `needle`, and nothing else on stderr but log lines
 // (Catch2 checks, so call it inside a test case).

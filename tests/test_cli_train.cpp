@@ -160,3 +160,19 @@ TEST_CASE("paper config: 1 and 2 threads give identical bytes, eval reproduces t
   const auto ev_rows = lines(slurp(dir.path() / "ev/rewards.csv"));
   CHECK(std::set<std::string>(ev_rows.begin() + 1, ev_rows.end()) == final_rows);
 }
+
+TEST_CASE("configs/paper.yaml reproduces the committed results/paper byte for byte (train and ablate)",
+          "[paper][cli][train]") {
+  TempDir dir;
+  const std::string paper = std::string(OTEC_SOURCE_DIR) + "/configs/paper.yaml";
+  const std::filesystem::path committed = std::string(OTEC_SOURCE_DIR) + "/results/paper";
+  REQUIRE(run_cli("-q train " + paper + " --out " + dir.file("train")).status == 0);
+  REQUIRE(run_cli("-q ablate " + paper + " --out " + dir.file("ablate")).status == 0);
+  for (const auto& [ours, theirs] :
+       {std::pair{dir.path() / "train", committed}, std::pair{dir.path() / "ablate", committed / "ablation"}}) {
+    for (const char* file : otec::test::kResultFiles) {
+      INFO((theirs / file).string() << " (regenerate with scripts/reproduce_paper.sh if a change is intended)");
+      CHECK(slurp(ours / file) == slurp(theirs / file));
+    }
+  }
+}

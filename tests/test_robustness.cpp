@@ -9,6 +9,7 @@
 #include "tests/synthetic_netcdf.hpp"
 
 using otec::test::expect_input_error;
+using otec::test::interrupt_when;
 using otec::test::lines;
 using otec::test::run_cli;
 using otec::test::run_shell;
@@ -29,12 +30,6 @@ std::map<std::string, std::string> snapshot(const fs::path& dir) {
     if (entry.is_regular_file()) files[fs::relative(entry.path(), dir).string()] = slurp(entry.path());
   }
   return files;
-}
-
-// Starts `args`, waits until `marker` exists, sends `signal`, returns the exit status and stderr.
-otec::test::CliResult interrupt_when(const std::string& args, const std::string& marker, const std::string& signal) {
-  return run_shell(kBin + " " + args + " & pid=$!; while [ ! -e " + marker +
-                   " ] && kill -0 $pid 2>/dev/null; do sleep 0.01; done; kill -" + signal + " $pid; wait $pid");
 }
 
 }  // namespace

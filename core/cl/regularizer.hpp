@@ -1,13 +1,22 @@
 #pragma once
 // What a continual-learning method adds to PPO: a penalty on the parameters, its gradient
-// (added to the PPO gradient before clipping), and an update at the end of each task.
+// (added to the PPO gradient before clipping), hooks at the start and end of each task, and,
+// for methods that integrate along the training path (SI), each optimizer step.
 // PPO's update calls only this interface, so it does not know which method runs.
 #include <Eigen/Dense>
+#include <string>
+#include <vector>
 
 #include "core/common/rng.hpp"
 #include "core/rl/actor_critic.hpp"
 
 namespace otec {
+
+// What a method may look at when a task starts.
+struct TaskStart {
+  const ActorCritic<float>& network;
+  const Eigen::VectorXf& parameters;  // what the task's training starts from
+};
 
 // What a method may look at when a task ends.
 struct TaskEnd {
@@ -17,13 +26,29 @@ struct TaskEnd {
   Rng& rng;                                     // for a ~ π(·|s) in the Fisher
 };
 
+// One vector of a method's state (importance, anchor, running sums), for checkpoints.
+struct NamedVector {
+  std::string name;
+  Eigen::VectorXf values;
+};
+
 class Regularizer {
  public:
   virtual ~Regularizer() = default;
   virtual double penalty(const Eigen::Ref<const Eigen::VectorXf>& parameters) const = 0;
   virtual void add_gradient(const Eigen::Ref<const Eigen::VectorXf>& parameters,
                             Eigen::Ref<Eigen::VectorXf> gradient) const = 0;
+  // Before each task's training.
+  virtual void start_task(const TaskStart& /*task*/) {}
+  // Whether after_step wants every optimizer step (PPO then keeps the minibatch's own gradient).
+  virtual bool observes_steps() const { return false; }
+  // After each optimizer step: the minibatch's PPO gradient (before the method's term and the
+  // clip) and the parameters after the step.
+  virtual void after_step(const Eigen::VectorXf& /*task_gradient*/, const Eigen::VectorXf& /*parameters*/) {}
   virtual void end_task(const TaskEnd& task) = 0;
+  // The state a checkpoint keeps and a resumed run restores (EWC's is stored on its own).
+  virtual std::vector<NamedVector> state() const { return {}; }
+  virtual void restore(const std::vector<NamedVector>& /*state*/) {}
 };
 
 }  // namespace otec

@@ -102,6 +102,7 @@ Checkpoint make_checkpoint(const TaskSnapshot& t, const ExperimentData& data, co
   c.adam_v = t.agent.optimizer().second_moment();
   c.adam_step = t.agent.optimizer().step_count();
   if (const auto* ewc = dynamic_cast<const Ewc*>(t.regularizer)) c.anchors = ewc->anchors();
+  if (t.regularizer != nullptr) c.method_state = t.regularizer->state();
   for (const auto& regime : data.regimes) {
     c.regime_names.push_back(regime.config.name);
     c.standardization.push_back(regime.standardization);
@@ -134,6 +135,15 @@ std::string netcdf_bytes(const std::string& path, const Checkpoint& c) {
     const int v_v = nc.var("adam_v", NC_FLOAT, {params}, "Adam second moment");
     const int v_fisher = nc.var("fisher", NC_FLOAT, {anchors, params}, "EWC diagonal Fisher per anchor");
     const int v_anchor = nc.var("anchor", NC_FLOAT, {anchors, params}, "EWC anchor parameters theta* per anchor");
+    std::vector<int> v_state;
+    std::vector<std::string> state_names;
+    for (const auto& v : c.method_state) {
+      if (v.values.size() != c.parameters.size())
+        throw RunError("checkpoint: method state " + v.name + " has the wrong size");
+      const std::string name = "cl_" + v.name, long_name = "continual-learning method state: " + v.name;
+      v_state.push_back(nc.var(name.c_str(), NC_FLOAT, {params}, long_name.c_str()));
+      state_names.push_back(v.name);
+    }
     const int v_mean =
         nc.var("standardization_mean", NC_DOUBLE, {regimes, features}, "feature means (mean, std, min, max)");
     const int v_std = nc.var("standardization_std", NC_DOUBLE, {regimes, features}, "feature standard deviations");
@@ -170,12 +180,14 @@ std::string netcdf_bytes(const std::string& path, const Checkpoint& c) {
     nc.text(NC_GLOBAL, "task_order", join(c.task_order, ","));
     nc.integer("run_steps", c.run_steps);
     nc.integer("last_eval", c.last_eval);
+    nc.text(NC_GLOBAL, "method_state", join(state_names, ","));
     nc.text(NC_GLOBAL, "Conventions", "otec-crl checkpoint");
     nc.end_definitions();
     nc.put(v_params, c.parameters.data());
     nc.put(v_log_std, c.parameters.data() + net.log_std_offset());
     nc.put(v_m, c.adam_m.data());
     nc.put(v_v, c.adam_v.data());
+    for (std::size_t i = 0; i < v_state.size(); ++i) nc.put(v_state[i], c.method_state[i].values.data());
     if (!c.anchors.empty()) {
       Eigen::MatrixXf fisher(c.parameters.size(), static_cast<Eigen::Index>(c.anchors.size()));
       Eigen::MatrixXf anchor(c.parameters.size(), static_cast<Eigen::Index>(c.anchors.size()));
@@ -274,6 +286,8 @@ class CheckpointReader {
     if (!v) fail("attribute " + std::string(name) + " missing");
     return *v;
   }
+  // "" when the attribute is absent (checkpoints written before it existed).
+  std::string optional_text(const char* name) const { return file_.text_attribute(NC_GLOBAL, name).value_or(""); }
   Eigen::VectorXf floats(const char* name, Eigen::Index expected) const {
     const auto id = file_.find_variable(name);
     if (!id) fail("variable " + std::string(name) + " missing");
@@ -338,6 +352,9 @@ Checkpoint read_checkpoint(const std::filesystem::path& path) {
     const auto offset = static_cast<std::ptrdiff_t>(a * static_cast<std::size_t>(n));
     c.anchors.push_back({Eigen::Map<const Eigen::VectorXd>(fisher.data() + offset, n).cast<float>(),
                          Eigen::Map<const Eigen::VectorXd>(anchor.data() + offset, n).cast<float>()});
+  }
+  for (const auto& name : split_names(in.optional_text("method_state"))) {
+    c.method_state.push_back({name, in.floats(("cl_" + name).c_str(), n)});
   }
   c.regime_names = split_names(in.text("regimes"));
   const std::vector<double> mean = in.doubles("standardization_mean"), std = in.doubles("standardization_std");
@@ -417,6 +434,7 @@ ResumePoint resume_point(const Checkpoint& c, const RunSpec& spec, const std::ve
       throw InputError(origin + ": damaged random-generator state");
     }
     if (auto* ewc = dynamic_cast<Ewc*>(regularizer)) ewc->anchors() = c.anchors;
+    if (regularizer != nullptr) regularizer->restore(c.method_state);
   };
   return point;
 }

@@ -1,7 +1,8 @@
 #pragma once
 // Checkpoints: one NetCDF-4 file per run and task (DESIGN §7), readable by ncdump and
 // xarray: the flat parameter vector with the layer shapes as attributes, log σ, Adam's
-// moments and step, EWC's Fishers and anchors, per-regime standardization, the random
+// moments and step, EWC's Fishers and anchors, the other methods' state vectors (cl_<name>:
+// importance, anchor, SI's path integral and start), per-regime standardization, the random
 // generators' states, the run's results so far (R rows, learning curve: for --resume), the
 // resolved config as text and a format version.
 #include <Eigen/Dense>
@@ -31,7 +32,8 @@ struct Checkpoint {
   Eigen::VectorXf parameters;
   Eigen::VectorXf adam_m, adam_v;
   std::int64_t adam_step = 0;
-  std::vector<EwcAnchor> anchors;  // empty for PPO
+  std::vector<EwcAnchor> anchors;         // EWC's (and online EWC's); empty for the other methods
+  std::vector<NamedVector> method_state;  // the other methods' (importance, anchor, SI's ω...)
   std::vector<std::string> regime_names;
   std::vector<Standardization> standardization;
   std::string rng_action, rng_minibatch, rng_fisher;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <set>
 
+#include "core/cl/methods.hpp"
 #include "core/common/errors.hpp"
 #include "core/common/format.hpp"
 #include "core/sst/cf_time.hpp"
@@ -22,6 +23,12 @@ void describe(ConfigVisitor& v, Config& c) {
   v.section("network", "actor and critic MLPs", [&c](ConfigVisitor& s) { describe(s, c.network); });
   v.section("ppo", "PPO hyperparameters", [&c](ConfigVisitor& s) { describe(s, c.ppo); });
   v.section("ewc", "Elastic Weight Consolidation", [&c](ConfigVisitor& s) { describe(s, c.ewc); });
+  v.section("online_ewc", "online EWC (ppo_online_ewc)", [&c](ConfigVisitor& s) { describe(s, c.online_ewc); });
+  v.section("l2", "L2 toward the latest task's parameters (ppo_l2)", [&c](ConfigVisitor& s) { describe(s, c.l2); });
+  v.section("l2_init", "L2 toward the initial parameters (ppo_l2_init)",
+            [&c](ConfigVisitor& s) { describe(s, c.l2_init); });
+  v.section("mas", "Memory Aware Synapses (ppo_mas)", [&c](ConfigVisitor& s) { describe(s, c.mas); });
+  v.section("si", "Synaptic Intelligence (ppo_si)", [&c](ConfigVisitor& s) { describe(s, c.si); });
   v.section("experiment", "sequential protocol and runs", [&c](ConfigVisitor& s) { describe(s, c.experiment); });
 }
 
@@ -106,9 +113,12 @@ void validate_learning(const Config& c, const Checker& check) {
   }
   check.require(!e.methods.empty(), "experiment.methods", "must list at least one method");
   for (const auto& m : e.methods) {
-    check.require(m == "ppo" || m == "ppo_ewc", "experiment.methods", "unknown method '" + m + "' (ppo, ppo_ewc)");
+    try {
+      method_info(m);
+    } catch (const InputError& error) {
+      check.require(false, "experiment.methods", error.what());
+    }
   }
-  check.require(!e.lambda.empty(), "experiment.lambda", "must list at least one value");
   for (double l : e.lambda) check.require(l >= 0, "experiment.lambda", "must not be negative, got " + format_double(l));
   check.require(!e.ablation_lambda.empty(), "experiment.ablation_lambda", "must list at least one value");
   for (double l : e.ablation_lambda) {
@@ -117,6 +127,15 @@ void validate_learning(const Config& c, const Checker& check) {
   check.require(e.eval_interval >= 0, "experiment.eval_interval", "must not be negative");
   check.require(e.sp_alpha >= 0 && e.sp_alpha <= 1, "experiment.sp_alpha", "must lie in [0, 1]");
   check.require(c.ewc.online_decay >= 0 && c.ewc.online_decay <= 1, "ewc.online_decay", "must lie in [0, 1]");
+  const std::pair<const char*, double> strengths[] = {
+      {"ewc.lambda", c.ewc.lambda}, {"online_ewc.lambda", c.online_ewc.lambda},
+      {"l2.lambda", c.l2.lambda},   {"l2_init.lambda", c.l2_init.lambda},
+      {"mas.lambda", c.mas.lambda}, {"si.lambda", c.si.lambda}};
+  for (const auto& [key, value] : strengths) {
+    check.require(value >= 0, key, "must not be negative, got " + format_double(value));
+  }
+  check.require(c.online_ewc.decay >= 0 && c.online_ewc.decay <= 1, "online_ewc.decay", "must lie in [0, 1]");
+  check.require(c.si.damping > 0, "si.damping", "must be positive, got " + format_double(c.si.damping));
 }
 
 }  // namespace
@@ -158,6 +177,17 @@ Config load_config_text(const std::string& yaml, const std::string& origin) {
   const ConfigMarks marks = read_yaml_config_text(yaml, origin, [&config](ConfigVisitor& v) { describe(v, config); });
   validate_config(config, marks);
   return config;
+}
+
+double method_strength(const Config& config, const std::string& method) {
+  const std::string& section = method_info(method).section;
+  if (section == "ewc") return config.ewc.lambda;
+  if (section == "online_ewc") return config.online_ewc.lambda;
+  if (section == "l2") return config.l2.lambda;
+  if (section == "l2_init") return config.l2_init.lambda;
+  if (section == "mas") return config.mas.lambda;
+  if (section == "si") return config.si.lambda;
+  return 0.0;
 }
 
 std::string resolved_config_yaml(Config config) {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/cl/ewc_config.hpp"
+#include "core/cl/method_configs.hpp"
 #include "core/common/yaml_config.hpp"
 #include "core/env/env_config.hpp"
 #include "core/experiment/experiment_config.hpp"
@@ -22,8 +23,16 @@ struct Config {
   NetworkConfig network;
   PpoConfig ppo;
   EwcConfig ewc;
+  OnlineEwcConfig online_ewc;
+  L2Config l2;
+  L2InitConfig l2_init;
+  MasConfig mas;
+  SiConfig si;
   ExperimentConfig experiment;
 };
+
+// The strength λ of `method` when experiment.lambda is empty (0 for plain PPO).
+double method_strength(const Config& config, const std::string& method);
 
 void describe(ConfigVisitor& v, Config& c);
 

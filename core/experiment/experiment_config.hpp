@@ -7,12 +7,12 @@
 namespace otec {
 
 // `experiment`: the sequential protocol (paper §4.3–4.6) and the run matrix
-// methods × λ × seeds (PPO runs once per seed; λ applies to ppo_ewc).
+// methods × λ × seeds (PPO runs once per seed; λ applies to the regularized methods).
 struct ExperimentConfig {
   int timesteps_per_task = 3000;                  // N: whole rollouts until ≥ N steps per task
   std::vector<int> seeds = {42, 43, 44, 45, 46};  // one run per seed (init, action noise, minibatch order)
   std::vector<std::string> methods = {"ppo", "ppo_ewc"};
-  std::vector<double> lambda = {5000.0};                                 // EWC strength(s) λ (Eq. 12)
+  std::vector<double> lambda;  // strengths λ for every regularized method; empty: each method's own
   std::vector<double> ablation_lambda = {0.0, 1000.0, 5000.0, 10000.0};  // λ values of `ablate` (Table V)
   int eval_interval = 0;  // env steps between learning-curve evaluations; 0 = ppo.n_steps
   double sp_alpha = 0.5;  // α of J_SP = α·S + (1 − α)·P (Eq. 14)
@@ -21,9 +21,12 @@ struct ExperimentConfig {
 inline void describe(ConfigVisitor& v, ExperimentConfig& c) {
   v.field({"timesteps_per_task", &c.timesteps_per_task, "N: env steps per task (whole rollouts, ≥ N)"});
   v.field({"seeds", &c.seeds, "seeds of the runs (init, action noise, minibatch order)"});
-  v.field({"methods", &c.methods, "methods to run: ppo, ppo_ewc"});
-  v.field({"lambda", &c.lambda, "EWC strength λ, one run set per value (Eq. 12)"});
-  v.field({"ablation_lambda", &c.ablation_lambda, "λ values `ablate` sweeps with ppo_ewc (Table V)"});
+  v.field(
+      {"methods", &c.methods,
+       "methods to run: ppo, ppo_ewc, ppo_online_ewc, ppo_l2, ppo_l2_init, ppo_mas, ppo_si (otec-crl train --help)"});
+  v.field({"lambda", &c.lambda,
+           "strengths λ of the regularized methods, one run set per value; [] = each method's own <section>.lambda"});
+  v.field({"ablation_lambda", &c.ablation_lambda, "λ values `ablate` sweeps (Table V)"});
   v.field({"eval_interval", &c.eval_interval, "env steps between learning-curve evaluations; 0 = every rollout"});
   v.field({"sp_alpha", &c.sp_alpha, "α of J_SP = α·S + (1 − α)·P (Eq. 14)"});
 }

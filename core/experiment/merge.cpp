@@ -16,8 +16,7 @@ bool same_run(const RunSpec& a, const RunSpec& b) {
 MergedResults merge_results(std::vector<ResultSet> shards) {
   if (shards.empty()) throw InputError("merge: no shard directories given");
   const ResultSet& first = shards.front();
-  const ExperimentConfig& e = first.config.experiment;
-  const auto matrix = run_matrix(e.methods, e.lambda, e.seeds);
+  const auto matrix = run_matrix(first.config);
 
   std::vector<const RunResult*> found(matrix.size(), nullptr);
   std::vector<std::filesystem::path> origin(matrix.size());

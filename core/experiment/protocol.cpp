@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/cl/methods.hpp"
 #include "core/common/errors.hpp"
 #include "core/common/format.hpp"
 
@@ -39,7 +40,7 @@ ExperimentData prepare_experiment(const Config& config) {
 }
 
 std::string RunSpec::label() const {
-  if (method == "ppo") return method + " seed " + std::to_string(seed);
+  if (!has_strength(method)) return method + " seed " + std::to_string(seed);
   return method + " λ=" + format_double(lambda) + " seed " + std::to_string(seed);
 }
 
@@ -92,6 +93,7 @@ RunResult run_protocol(const Config& config, const ExperimentData& data, const R
       if (observer.stop_requested()) throw RunInterrupted();
       OtecEnv env(data.train[tasks[j]], config.env);
       task_steps = 0;
+      if (regularizer != nullptr) regularizer->start_task({agent.network(), agent.parameters()});
       agent.train_task(env, config.experiment.timesteps_per_task, regularizer, [&](long done) {
         result.run_steps += done - task_steps;
         task_steps = done;

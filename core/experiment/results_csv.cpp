@@ -2,6 +2,7 @@
 
 #include <map>
 
+#include "core/cl/methods.hpp"
 #include "core/common/csv.hpp"
 #include "core/common/format.hpp"
 #include "core/common/text_table.hpp"
@@ -35,7 +36,8 @@ std::vector<std::vector<const RunResult*>> by_method(const std::vector<RunResult
 }
 
 std::string method_label(const RunSpec& spec) {
-  return spec.method == "ppo" ? "PPO" : "PPO+EWC λ=" + format_double(spec.lambda);
+  const std::string& display = method_info(spec.method).display;
+  return has_strength(spec.method) ? display + " λ=" + format_double(spec.lambda) : display;
 }
 
 // value(item) for each item (one per seed of a group), in order.
@@ -180,7 +182,7 @@ std::string ablation_table(const std::vector<RunResult>& runs, double sp_alpha) 
       return format_fixed(s.mean, 4) + " ± " + format_fixed(s.std, 4);
     };
     const RunSpec& spec = group.front()->spec;
-    table.add_row({spec.method == "ppo" ? "PPO" : "PPO+EWC", format_double(spec.lambda), show(&RunMetrics::stability),
+    table.add_row({method_info(spec.method).display, format_double(spec.lambda), show(&RunMetrics::stability),
                    show(&RunMetrics::plasticity), show(&RunMetrics::j_sp), std::to_string(group.size())});
   }
   return table.render();

@@ -6,23 +6,41 @@
 #include <thread>
 
 #include "core/cl/ewc.hpp"
+#include "core/cl/l2.hpp"
+#include "core/cl/l2_init.hpp"
+#include "core/cl/mas.hpp"
+#include "core/cl/methods.hpp"
+#include "core/cl/si.hpp"
 
 namespace otec {
 
-std::vector<RunSpec> run_matrix(const std::vector<std::string>& methods, const std::vector<double>& lambdas,
-                                const std::vector<int>& seeds) {
+std::vector<RunSpec> run_matrix(const Config& config) {
+  const ExperimentConfig& e = config.experiment;
   std::vector<RunSpec> specs;
-  for (const auto& method : methods) {
-    const std::vector<double> method_lambdas = method == "ppo" ? std::vector<double>{0.0} : lambdas;
-    for (double lambda : method_lambdas) {
-      for (int seed : seeds) specs.push_back({method, lambda, seed});
+  for (const auto& method : e.methods) {
+    std::vector<double> lambdas = e.lambda.empty() ? std::vector<double>{method_strength(config, method)} : e.lambda;
+    if (!has_strength(method)) lambdas = {0.0};
+    for (double lambda : lambdas) {
+      for (int seed : e.seeds) specs.push_back({method, lambda, seed});
     }
   }
   return specs;
 }
 
 std::unique_ptr<Regularizer> make_regularizer(const RunSpec& spec, const Config& config) {
-  if (spec.method == "ppo_ewc") return std::make_unique<Ewc>(spec.lambda, config.ewc);
+  const std::string& m = spec.method;
+  if (m == "ppo_ewc") return std::make_unique<Ewc>(spec.lambda, config.ewc);
+  if (m == "ppo_online_ewc") {
+    EwcConfig online;
+    online.fisher = "online";
+    online.online_decay = config.online_ewc.decay;
+    online.regularize_critic = config.online_ewc.regularize_critic;
+    return std::make_unique<Ewc>(spec.lambda, online);
+  }
+  if (m == "ppo_l2") return std::make_unique<L2>(spec.lambda, config.l2);
+  if (m == "ppo_l2_init") return std::make_unique<L2Init>(spec.lambda, config.l2_init);
+  if (m == "ppo_mas") return std::make_unique<Mas>(spec.lambda, config.mas);
+  if (m == "ppo_si") return std::make_unique<Si>(spec.lambda, config.si);
   return nullptr;
 }
 

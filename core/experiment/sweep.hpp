@@ -11,11 +11,11 @@
 
 namespace otec {
 
-// PPO once per seed (λ = 0); ppo_ewc once per λ per seed. Order: method, λ, seed.
-std::vector<RunSpec> run_matrix(const std::vector<std::string>& methods, const std::vector<double>& lambdas,
-                                const std::vector<int>& seeds);
+// PPO once per seed (λ = 0); a regularized method once per λ per seed, λ from
+// experiment.lambda or, when that is empty, the method's own strength. Order: method, λ, seed.
+std::vector<RunSpec> run_matrix(const Config& config);
 
-// The regularizer a method needs (nullptr for plain PPO).
+// The regularizer a method needs, at the run's λ (nullptr for plain PPO).
 std::unique_ptr<Regularizer> make_regularizer(const RunSpec& spec, const Config& config);
 
 // Runs every spec on all tasks; `observer` may be called from several threads at once.

@@ -85,7 +85,7 @@ auto Mlp<Scalar>::forward(const Scalar* params, const ConstMatrixRef& input, Mlp
 }
 
 template <typename Scalar>
-template <bool Squared>
+template <typename Mlp<Scalar>::PerSample What>
 void Mlp<Scalar>::backpropagate(const Scalar* params, const ConstMatrixRef& input, const ConstMatrixRef& d_output,
                                 MlpWorkspace<Scalar>& ws, Scalar* out) const {
   const Eigen::Index batch = ws.batch;
@@ -100,9 +100,12 @@ void Mlp<Scalar>::backpropagate(const Scalar* params, const ConstMatrixRef& inpu
       if (l == 0) return input;
       return ws.activations[l - 1].leftCols(batch);
     };
-    if constexpr (Squared) {
+    if constexpr (What == PerSample::squared) {
       gw.noalias() += delta.cwiseAbs2() * below().cwiseAbs2().transpose();
       gb += delta.cwiseAbs2().rowwise().sum();
+    } else if constexpr (What == PerSample::absolute) {
+      gw.noalias() += delta.cwiseAbs() * below().cwiseAbs().transpose();
+      gb += delta.cwiseAbs().rowwise().sum();
     } else {
       gw.noalias() += delta * below().transpose();
       gb += delta.rowwise().sum();
@@ -123,13 +126,19 @@ void Mlp<Scalar>::backpropagate(const Scalar* params, const ConstMatrixRef& inpu
 template <typename Scalar>
 void Mlp<Scalar>::backward(const Scalar* params, const ConstMatrixRef& input, const ConstMatrixRef& d_output,
                            MlpWorkspace<Scalar>& ws, Scalar* grads) const {
-  backpropagate<false>(params, input, d_output, ws, grads);
+  backpropagate<PerSample::summed>(params, input, d_output, ws, grads);
 }
 
 template <typename Scalar>
 void Mlp<Scalar>::backward_squared(const Scalar* params, const ConstMatrixRef& input, const ConstMatrixRef& d_output,
                                    MlpWorkspace<Scalar>& ws, Scalar* squared_grads) const {
-  backpropagate<true>(params, input, d_output, ws, squared_grads);
+  backpropagate<PerSample::squared>(params, input, d_output, ws, squared_grads);
+}
+
+template <typename Scalar>
+void Mlp<Scalar>::backward_absolute(const Scalar* params, const ConstMatrixRef& input, const ConstMatrixRef& d_output,
+                                    MlpWorkspace<Scalar>& ws, Scalar* absolute_grads) const {
+  backpropagate<PerSample::absolute>(params, input, d_output, ws, absolute_grads);
 }
 
 template <typename Scalar>

@@ -69,11 +69,17 @@ class Mlp {
   void backward_squared(const Scalar* params, const ConstMatrixRef& input, const ConstMatrixRef& d_output,
                         MlpWorkspace<Scalar>& ws, Scalar* squared_grads) const;
 
+  // Adds Σ over samples of the absolute per-sample gradient (MAS's importance) to
+  // `absolute_grads`: for a dense layer |Δ||A|ᵀ, since |δ_i·a_j| = |δ_i|·|a_j| per sample.
+  void backward_absolute(const Scalar* params, const ConstMatrixRef& input, const ConstMatrixRef& d_output,
+                         MlpWorkspace<Scalar>& ws, Scalar* absolute_grads) const;
+
   // Orthogonal weights (as torch.nn.init.orthogonal_) scaled by gains[layer]; zero biases.
   void init_orthogonal(Scalar* params, const std::vector<double>& gains, Rng& rng) const;
 
  private:
-  template <bool Squared>
+  enum class PerSample { summed, squared, absolute };  // what backpropagate adds per parameter
+  template <PerSample What>
   void backpropagate(const Scalar* params, const ConstMatrixRef& input, const ConstMatrixRef& d_output,
                      MlpWorkspace<Scalar>& ws, Scalar* out) const;
   MlpShape shape_;

@@ -14,6 +14,7 @@ PpoAgent::PpoAgent(int observation_size, const NetworkConfig& network, const Ppo
       network_(observation_size, network),
       params_(Eigen::VectorXf::Zero(network_.parameter_count())),
       grads_(Eigen::VectorXf::Zero(network_.parameter_count())),
+      task_grads_(Eigen::VectorXf::Zero(network_.parameter_count())),
       adam_({ppo.learning_rate, 0.9, 0.999, ppo.adam_eps}, network_.parameter_count()),
       action_rng_(seed, kActionStream),
       minibatch_rng_(seed, kMinibatchStream),
@@ -76,11 +77,12 @@ void PpoAgent::collect_rollout(OtecEnv& env) {
   compute_gae(buffer_, value_of(last_obs_), last_episode_start_, config_.gamma, config_.gae_lambda);
 }
 
-UpdateStats PpoAgent::update(const Regularizer* regularizer) {
+UpdateStats PpoAgent::update(Regularizer* regularizer) {
   const PpoCoefficients coefficients{config_.clip_range, config_.vf_coef, config_.ent_coef, true};
   const auto n = static_cast<std::size_t>(buffer_.size());
   const auto batch = static_cast<std::size_t>(config_.batch_size);
   const auto max_norm = static_cast<float>(config_.max_grad_norm);
+  const bool observes_steps = regularizer != nullptr && regularizer->observes_steps();
   UpdateStats stats;
   for (int epoch = 0; epoch < config_.n_epochs; ++epoch) {
     minibatch_rng_.permutation(order_);
@@ -100,6 +102,7 @@ UpdateStats PpoAgent::update(const Regularizer* regularizer) {
                                           mb_advantages_.head(b), mb_returns_.head(b)};
       grads_.setZero();
       stats.last = loss_.evaluate(params_.data(), minibatch, coefficients, grads_.data());
+      if (observes_steps) task_grads_ = grads_;
       if (regularizer != nullptr) regularizer->add_gradient(params_, grads_);
       stats.grad_norm = clip_grad_norm(grads_, max_norm);
       // A NaN anywhere in the gradient makes the norm NaN; one check covers loss, penalty and grads.
@@ -108,6 +111,7 @@ UpdateStats PpoAgent::update(const Regularizer* regularizer) {
                              " in the PPO update");
       }
       adam_.step(params_, grads_);
+      if (observes_steps) regularizer->after_step(task_grads_, params_);
       ++stats.minibatches;
     }
   }
@@ -115,7 +119,7 @@ UpdateStats PpoAgent::update(const Regularizer* regularizer) {
   return stats;
 }
 
-void PpoAgent::train_task(OtecEnv& env, long timesteps, const Regularizer* regularizer,
+void PpoAgent::train_task(OtecEnv& env, long timesteps, Regularizer* regularizer,
                           const std::function<void(long)>& after_rollout) {
   start_task(env);
   long done = 0;

@@ -48,11 +48,11 @@ class PpoAgent {
   // Resets the env (SB3 resets at every learn(): a task switch).
   void start_task(OtecEnv& env);
   void collect_rollout(OtecEnv& env);
-  UpdateStats update(const Regularizer* regularizer);
+  UpdateStats update(Regularizer* regularizer);
 
   // Trains until at least `timesteps` env steps, in whole rollouts; calls `after_rollout`
   // with the steps done so far after each update.
-  void train_task(OtecEnv& env, long timesteps, const Regularizer* regularizer,
+  void train_task(OtecEnv& env, long timesteps, Regularizer* regularizer,
                   const std::function<void(long)>& after_rollout);
 
   // Mean actions (act × n) for observations (obs × n): the deterministic policy.
@@ -66,6 +66,7 @@ class PpoAgent {
   ActorCritic<float> network_;
   Eigen::VectorXf params_;
   Eigen::VectorXf grads_;
+  Eigen::VectorXf task_grads_;  // the PPO gradient alone, for methods that observe steps
   Adam adam_;
   Rng action_rng_, minibatch_rng_, fisher_rng_;
   RolloutBuffer buffer_;

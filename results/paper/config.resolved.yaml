@@ -78,14 +78,32 @@ ppo:
   max_grad_norm: 0.5
   adam_eps: 1e-05
 ewc:
+  lambda: 5000
   fisher: "sum"
   online_decay: 1
+  regularize_critic: false
+online_ewc:
+  lambda: 5000
+  decay: 0.9
+  regularize_critic: false
+l2:
+  lambda: 1
+  regularize_critic: false
+l2_init:
+  lambda: 1
+  regularize_critic: false
+mas:
+  lambda: 1
+  regularize_critic: false
+si:
+  lambda: 1
+  damping: 0.1
   regularize_critic: false
 experiment:
   timesteps_per_task: 3000
   seeds: [42, 43, 44, 45, 46]
   methods: [ppo, ppo_ewc]
-  lambda: [5000]
+  lambda: []
   ablation_lambda: [0, 1000, 5000, 10000]
   eval_interval: 0
   sp_alpha: 0.5

@@ -78,8 +78,26 @@ ppo:
   max_grad_norm: 0.5
   adam_eps: 1e-05
 ewc:
+  lambda: 5000
   fisher: "sum"
   online_decay: 1
+  regularize_critic: false
+online_ewc:
+  lambda: 5000
+  decay: 0.9
+  regularize_critic: false
+l2:
+  lambda: 1
+  regularize_critic: false
+l2_init:
+  lambda: 1
+  regularize_critic: false
+mas:
+  lambda: 1
+  regularize_critic: false
+si:
+  lambda: 1
+  damping: 0.1
   regularize_critic: false
 experiment:
   timesteps_per_task: 3000

@@ -1,0 +1,63 @@
+#pragma once
+// The sections of the continual-learning methods beside EWC (DESIGN §8), each with its
+// strength λ (used when experiment.lambda / --lambda is empty) and its own parameters.
+#include "core/common/config_schema.hpp"
+
+namespace otec {
+
+// `l2`: λ·Σ(θ − θ*)² toward the parameters after the latest task.
+struct L2Config {
+  double lambda = 1.0;             // strength λ
+  bool regularize_critic = false;  // also anchor the critic
+};
+
+// `l2_init`: λ·Σ(θ − θ₀)² toward the initial parameters, from the first task on.
+struct L2InitConfig {
+  double lambda = 1.0;             // strength λ
+  bool regularize_critic = false;  // also pull the critic
+};
+
+// `online_ewc`: EWC with one running Fisher F ← γ·F + F_k (Progress & Compress).
+struct OnlineEwcConfig {
+  double lambda = 5000.0;          // strength λ
+  double decay = 0.9;              // γ
+  bool regularize_critic = false;  // also anchor the critic, importance (∂V/∂φ)²
+};
+
+// `mas`: Memory Aware Synapses, Ω = mean over states of |∂(‖μ(s)‖² + ‖log σ‖²)/∂θ|, summed over tasks.
+struct MasConfig {
+  double lambda = 1.0;             // strength λ
+  bool regularize_critic = false;  // also anchor the critic, importance |∂V²/∂φ|
+};
+
+// `si`: Synaptic Intelligence, Ω += relu(ω / ((θ_end − θ_start)² + ξ)) with ω the path integral −Σ g·Δθ.
+struct SiConfig {
+  double lambda = 1.0;             // strength λ
+  double damping = 0.1;            // ξ
+  bool regularize_critic = false;  // also anchor the critic
+};
+
+inline void describe(ConfigVisitor& v, L2Config& c) {
+  v.field({"lambda", &c.lambda, "strength λ of ppo_l2 when experiment.lambda is empty"});
+  v.field({"regularize_critic", &c.regularize_critic, "also anchor the critic"});
+}
+inline void describe(ConfigVisitor& v, L2InitConfig& c) {
+  v.field({"lambda", &c.lambda, "strength λ of ppo_l2_init when experiment.lambda is empty"});
+  v.field({"regularize_critic", &c.regularize_critic, "also pull the critic toward its initial parameters"});
+}
+inline void describe(ConfigVisitor& v, OnlineEwcConfig& c) {
+  v.field({"lambda", &c.lambda, "strength λ of ppo_online_ewc when experiment.lambda is empty"});
+  v.field({"decay", &c.decay, "γ of the running Fisher F ← γF + F_k, in [0, 1]"});
+  v.field({"regularize_critic", &c.regularize_critic, "also anchor the critic, with importance (∂V/∂φ)²"});
+}
+inline void describe(ConfigVisitor& v, MasConfig& c) {
+  v.field({"lambda", &c.lambda, "strength λ of ppo_mas when experiment.lambda is empty"});
+  v.field({"regularize_critic", &c.regularize_critic, "also anchor the critic, with importance |∂V²/∂φ|"});
+}
+inline void describe(ConfigVisitor& v, SiConfig& c) {
+  v.field({"lambda", &c.lambda, "strength λ of ppo_si when experiment.lambda is empty"});
+  v.field({"damping", &c.damping, "ξ in Ω += relu(ω / ((θ_end − θ_start)² + ξ)), positive"});
+  v.field({"regularize_critic", &c.regularize_critic, "also anchor the critic"});
+}
+
+}  // namespace otec

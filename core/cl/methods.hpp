@@ -1,0 +1,24 @@
+#pragma once
+// The methods a run can use, by the name that experiment.methods / --methods and every CSV
+// use, with what each adds to PPO (DESIGN §8).
+#include <string>
+#include <vector>
+
+namespace otec {
+
+struct MethodInfo {
+  std::string name;     // as in the CSVs: ppo, ppo_ewc, ...
+  std::string display;  // in tables: PPO, PPO+EWC, ...
+  std::string section;  // the config section of its strength and parameters ("" for ppo)
+  std::string meaning;  // one line, for --help and the README
+};
+
+const std::vector<MethodInfo>& known_methods();
+// Throws InputError listing the known names when `name` is not one.
+const MethodInfo& method_info(const std::string& name);
+// "ppo, ppo_ewc, ..." for messages.
+std::string known_method_names();
+// Whether the method has a strength λ (plain PPO runs once per seed, at λ = 0).
+bool has_strength(const std::string& method);
+
+}  // namespace otec

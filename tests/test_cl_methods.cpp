@@ -1,0 +1,250 @@
+// The continual-learning methods beside EWC (DESIGN §8): MAS's importance against a
+// per-sample loop, SI's path integral against a hand-computed one, the penalty's gradient
+// against finite differences, λ = 0 ≡ PPO bit for bit, a huge λ holding the parameters at
+// their anchor, and the state a checkpoint keeps.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstring>
+
+#include "core/cl/l2.hpp"
+#include "core/cl/l2_init.hpp"
+#include "core/cl/mas.hpp"
+#include "core/cl/methods.hpp"
+#include "core/cl/si.hpp"
+#include "core/experiment/sweep.hpp"
+
+using namespace otec;
+
+namespace {
+
+const std::string kSmoke = std::string(OTEC_SOURCE_DIR) + "/configs/smoke.yaml";
+const char* const kPenaltyMethods[] = {"ppo_ewc", "ppo_online_ewc", "ppo_l2", "ppo_l2_init", "ppo_mas", "ppo_si"};
+
+struct TinyNet {
+  ActorCritic<float> net{4, NetworkConfig{{5, 4}, "tanh", -0.3}};
+  Eigen::VectorXf params;
+  Eigen::MatrixXf states{4, 6};
+  TinyNet() {
+    params.resize(net.parameter_count());
+    Rng init(9);
+    net.initialize(params.data(), -0.3, init);
+    for (Eigen::Index i = 0; i < params.size(); ++i) params[i] += 0.3F * static_cast<float>(init.normal());
+    for (Eigen::Index i = 0; i < states.size(); ++i) states.data()[i] = static_cast<float>(init.normal());
+  }
+};
+
+}  // namespace
+
+TEST_CASE("MAS importance is the mean over states of |∂(‖μ‖² + ‖log σ‖²)/∂θ|, sample by sample", "[cl][mas]") {
+  const TinyNet t;
+  const Eigen::VectorXf omega = mas_importance(t.net, t.params, t.states, false);
+
+  Eigen::VectorXd brute = Eigen::VectorXd::Zero(t.params.size());
+  for (Eigen::Index i = 0; i < t.states.cols(); ++i) {
+    MlpWorkspace<float> ws(t.net.actor().shape(), 1);
+    const Eigen::MatrixXf mean = t.net.actor().forward(t.params.data(), t.states.col(i), ws);
+    Eigen::VectorXf g = Eigen::VectorXf::Zero(t.params.size());
+    const Eigen::MatrixXf d_mean = 2.0F * mean;
+    t.net.actor().backward(t.params.data(), t.states.col(i), d_mean, ws, g.data());
+    for (int d = 0; d < kActionSize; ++d) {
+      g[t.net.log_std_offset() + d] = 2.0F * t.params[t.net.log_std_offset() + d];
+    }
+    brute += g.cast<double>().cwiseAbs();
+  }
+  brute /= static_cast<double>(t.states.cols());
+  CHECK((omega.cast<double>() - brute).cwiseAbs().maxCoeff() < 1e-5 * brute.maxCoeff());
+  CHECK(omega.tail(t.params.size() - t.net.policy_count()).isZero());
+  CHECK(omega.head(t.net.policy_count()).minCoeff() >= 0);
+
+  // With the critic: |∂V²/∂φ| per sample, the policy part unchanged.
+  const Eigen::VectorXf with_critic = mas_importance(t.net, t.params, t.states, true);
+  CHECK(with_critic.head(t.net.policy_count()) == omega.head(t.net.policy_count()));
+  Eigen::VectorXd critic_brute = Eigen::VectorXd::Zero(t.params.size() - t.net.critic_offset());
+  const float* critic = t.params.data() + t.net.critic_offset();
+  for (Eigen::Index i = 0; i < t.states.cols(); ++i) {
+    MlpWorkspace<float> ws(t.net.critic().shape(), 1);
+    const Eigen::MatrixXf value = t.net.critic().forward(critic, t.states.col(i), ws);
+    Eigen::VectorXf g = Eigen::VectorXf::Zero(critic_brute.size());
+    const Eigen::MatrixXf d_value = 2.0F * value;
+    t.net.critic().backward(critic, t.states.col(i), d_value, ws, g.data());
+    critic_brute += g.cast<double>().cwiseAbs();
+  }
+  critic_brute /= static_cast<double>(t.states.cols());
+  CHECK((with_critic.tail(critic_brute.size()).cast<double>() - critic_brute).cwiseAbs().maxCoeff() <
+        1e-5 * critic_brute.maxCoeff());
+}
+
+TEST_CASE("SI's ω is the path integral −Σ g·Δθ, and Ω = relu(ω / (Δθ² + ξ)), on a quadratic", "[cl][si]") {
+  // Loss ½ Σ a_i θ_i² by plain gradient steps θ ← θ − η·aθ: per step −g·Δθ = η(a_i θ_i)², so
+  // ω_i = η a_i² θ0_i² Σ_{t<T} (1 − η a_i)^{2t}, and θ_end = θ0 (1 − η a_i)^T.
+  const TinyNet t;
+  const Eigen::Index n = t.params.size();
+  Eigen::VectorXf a(n), theta0(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    a[i] = 0.2F + 0.05F * static_cast<float>(i % 7);
+    theta0[i] = (i % 3 == 0 ? -1.0F : 1.0F) * (0.5F + 0.01F * static_cast<float>(i % 11));
+  }
+  const float eta = 0.1F;
+  const int steps = 25;
+  SiConfig config;
+  config.damping = 0.05;
+  Si si(3.0, config);
+  si.start_task({t.net, theta0});
+  Eigen::VectorXf theta = theta0;
+  for (int s = 0; s < steps; ++s) {
+    const Eigen::VectorXf g = a.cwiseProduct(theta);
+    theta -= eta * g;
+    si.after_step(g, theta);
+  }
+  Eigen::VectorXd expected(n), end(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double r = 1.0 - static_cast<double>(eta) * a[i];
+    double sum = 0.0;
+    for (int s = 0; s < steps; ++s) sum += std::pow(r, 2 * s);
+    expected[i] = eta * static_cast<double>(a[i]) * a[i] * theta0[i] * theta0[i] * sum;
+    end[i] = theta0[i] * std::pow(r, steps);
+  }
+  CHECK((si.path_integral().cast<double>() - expected).cwiseAbs().maxCoeff() < 1e-5 * expected.maxCoeff());
+  CHECK((theta.cast<double>() - end).cwiseAbs().maxCoeff() < 1e-5);
+
+  Rng rng(1);
+  si.end_task({t.net, theta, t.states, rng});
+  const Eigen::Index policy = t.net.policy_count();
+  const Eigen::VectorXd moved = (end - theta0.cast<double>()).head(policy);
+  const Eigen::VectorXd omega =
+      (expected.head(policy).array() / (moved.array().square() + config.damping)).cwiseMax(0.0).matrix();
+  CHECK((si.importance().head(policy).cast<double>() - omega).cwiseAbs().maxCoeff() < 1e-4 * omega.maxCoeff());
+  CHECK(si.importance().tail(n - policy).isZero());  // the critic is free by default
+  CHECK(si.anchor() == theta);
+  CHECK(si.path_integral().isZero());  // ω restarts for the next task
+}
+
+TEST_CASE("the quadratic penalty's gradient matches finite differences of λ·Σ Ω(θ − θ*)²", "[cl][gradient]") {
+  const TinyNet t;
+  Mas mas(7.5, MasConfig{});
+  Rng rng(3);
+  mas.end_task({t.net, t.params, t.states, rng});
+  Eigen::VectorXf theta = t.params;
+  for (Eigen::Index i = 0; i < theta.size(); ++i) theta[i] += 0.05F * static_cast<float>((i % 5) - 2);
+  Eigen::VectorXf gradient = Eigen::VectorXf::Zero(theta.size());
+  mas.add_gradient(theta, gradient);
+  for (Eigen::Index i = 0; i < t.net.policy_count(); i += 7) {
+    Eigen::VectorXf plus = theta, minus = theta;
+    plus[i] += 1e-2F;
+    minus[i] -= 1e-2F;
+    const double numeric = (mas.penalty(plus) - mas.penalty(minus)) / 2e-2;
+    INFO("parameter " << i);
+    CHECK(gradient[i] == Approx(numeric).epsilon(1e-3).margin(1e-6));
+  }
+}
+
+TEST_CASE("L2 anchors every regularized parameter at the latest task, L2-init at θ₀ from the start", "[cl][l2]") {
+  const TinyNet t;
+  Rng rng(2);
+  L2 l2(2.0, L2Config{});
+  CHECK(l2.penalty(t.params) == 0.0);  // nothing before the first task ends
+  l2.start_task({t.net, t.params});
+  l2.end_task({t.net, t.params, t.states, rng});
+  const Eigen::VectorXf later = t.params + Eigen::VectorXf::Constant(t.params.size(), 0.1F);
+  l2.end_task({t.net, later, t.states, rng});
+  CHECK(l2.anchor() == later);
+  CHECK(l2.importance().head(t.net.policy_count()) == Eigen::VectorXf::Ones(t.net.policy_count()));  // not summed
+  CHECK(l2.importance().tail(t.params.size() - t.net.policy_count()).isZero());
+  CHECK(l2.penalty(t.params) == Approx(2.0 * 0.01 * static_cast<double>(t.net.policy_count())).epsilon(1e-4));
+
+  L2InitConfig with_critic;
+  with_critic.regularize_critic = true;
+  L2Init init(2.0, with_critic);
+  init.start_task({t.net, t.params});
+  init.end_task({t.net, later, t.states, rng});
+  init.start_task({t.net, later});
+  CHECK(init.anchor() == t.params);                                    // never moves
+  CHECK(init.importance() == Eigen::VectorXf::Ones(t.params.size()));  // critic included when asked
+}
+
+TEST_CASE("every penalty method with λ = 0 gives PPO's results bit for bit", "[cl][lambda0]") {
+  const Config config = load_config(kSmoke, {"experiment.timesteps_per_task=128"});
+  const ExperimentData data = prepare_experiment(config);
+  const std::vector<std::size_t> tasks = {0, 1, 2};
+  Eigen::VectorXf ppo_params;
+  RunObserver keep_ppo;
+  keep_ppo.task_done = [&](const TaskSnapshot& s) { ppo_params = s.agent.parameters(); };
+  const RunResult ppo = run_protocol(config, data, {"ppo", 0, 7}, tasks, nullptr, keep_ppo);
+  for (const char* method : kPenaltyMethods) {
+    INFO(method);
+    Eigen::VectorXf params;
+    RunObserver keep;
+    keep.task_done = [&](const TaskSnapshot& s) { params = s.agent.parameters(); };
+    const RunSpec spec{method, 0.0, 7};
+    const auto regularizer = make_regularizer(spec, config);
+    REQUIRE(regularizer != nullptr);
+    const RunResult run = run_protocol(config, data, spec, tasks, regularizer.get(), keep);
+    CHECK(run.rewards == ppo.rewards);
+    CHECK(run.curve.size() == ppo.curve.size());
+    REQUIRE(params.size() == ppo_params.size());
+    CHECK(std::memcmp(params.data(), ppo_params.data(), sizeof(float) * static_cast<std::size_t>(params.size())) == 0);
+  }
+}
+
+TEST_CASE("with a huge λ every penalty method holds its important parameters at the anchor", "[cl][anchor]") {
+  const Config config = load_config(kSmoke, {"experiment.timesteps_per_task=512"});
+  const ExperimentData data = prepare_experiment(config);
+  const ActorCritic<float> net(4, config.network);
+  const Eigen::Index policy = net.policy_count();
+  // Max |θ − θ*| over the policy's parameters whose importance is at least 1 % of the
+  // largest, through the second task (for L2-init: through the first, against θ₀).
+  auto drift = [&](const std::string& method, double lambda) {
+    std::vector<Eigen::VectorXf> after;
+    Eigen::VectorXf initial;
+    RunObserver observer;
+    observer.task_done = [&after](const TaskSnapshot& s) { after.push_back(s.agent.parameters()); };
+    const RunSpec spec{method, lambda, 11};
+    const auto regularizer = make_regularizer(spec, config);
+    const PpoAgent fresh(4, config.network, config.ppo, 11);
+    initial = fresh.parameters();
+    run_protocol(config, data, spec, {0, 3}, regularizer.get(), observer);
+    const auto* quadratic = dynamic_cast<const QuadraticPenalty*>(regularizer.get());
+    const bool to_init = method == "ppo_l2_init";
+    const Eigen::VectorXf moved = to_init ? Eigen::VectorXf(after[0] - initial) : Eigen::VectorXf(after[1] - after[0]);
+    Eigen::VectorXf weight = Eigen::VectorXf::Ones(policy);
+    if (quadratic != nullptr) weight = quadratic->importance().head(policy);
+    float worst = 0.0F;
+    for (Eigen::Index i = 0; i < policy; ++i) {
+      if (weight[i] >= 0.01F * weight.maxCoeff()) worst = std::max(worst, std::abs(moved[i]));
+    }
+    return worst;
+  };
+  const float ppo = drift("ppo", 0.0);
+  for (const char* method : kPenaltyMethods) {
+    const float held = drift(method, 1e7);
+    INFO(method << ": max |θ − θ*| over the important policy parameters " << held << ", PPO " << ppo);
+    CHECK(held < 0.01F);
+    CHECK(held < 0.2F * ppo);
+  }
+}
+
+TEST_CASE("a method's state survives state() and restore(), and the method list is complete", "[cl][state]") {
+  const TinyNet t;
+  Rng rng(4);
+  Si si(1.0, SiConfig{});
+  si.start_task({t.net, t.params});
+  si.after_step(Eigen::VectorXf::Constant(t.params.size(), 0.5F), t.params * 0.9F);
+  si.end_task({t.net, t.params * 0.9F, t.states, rng});
+  si.start_task({t.net, t.params * 0.9F});
+  si.after_step(Eigen::VectorXf::Constant(t.params.size(), 0.25F), t.params * 0.8F);
+  Si copy(1.0, SiConfig{});
+  copy.restore(si.state());
+  CHECK(copy.importance() == si.importance());
+  CHECK(copy.anchor() == si.anchor());
+  CHECK(copy.path_integral() == si.path_integral());
+  CHECK(copy.penalty(t.params) == si.penalty(t.params));
+
+  for (const char* method : kPenaltyMethods) {
+    INFO(method);
+    CHECK(has_strength(method));
+    CHECK(make_regularizer({method, 1.0, 1}, Config{}) != nullptr);
+  }
+  CHECK_FALSE(has_strength("ppo"));
+  CHECK(make_regularizer({"ppo", 0.0, 1}, Config{}) == nullptr);
+  CHECK_THROWS_WITH(method_info("ppo_foo"), Catch::Contains("unknown method 'ppo_foo'"));
+}

@@ -1,0 +1,120 @@
+// The method family from the command line: each method's own strength or --lambda for all,
+// `ablate --method`, interrupt → --resume to the same bytes and `eval` for every method.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <set>
+
+#include "tests/cli_runner.hpp"
+#include "tests/synthetic_netcdf.hpp"
+
+using otec::test::lines;
+using otec::test::run_cli;
+using otec::test::slurp;
+using otec::test::TempDir;
+
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kSmoke = std::string(OTEC_SOURCE_DIR) + "/configs/smoke.yaml";
+const std::string kAllMethods = "ppo,ppo_ewc,ppo_online_ewc,ppo_l2,ppo_l2_init,ppo_mas,ppo_si";
+
+// The `method,lambda` prefixes of runs.csv's rows.
+std::set<std::string> run_labels(const fs::path& out) {
+  std::set<std::string> labels;
+  const auto rows = lines(slurp(out / "runs.csv"));
+  for (std::size_t i = 1; i < rows.size(); ++i)
+    labels.insert(rows[i].substr(0, rows[i].find(',', rows[i].find(',') + 1)));
+  return labels;
+}
+
+}  // namespace
+
+TEST_CASE("each method runs at its own strength unless --lambda sets all of them", "[cli][methods]") {
+  TempDir dir;
+  const auto own = run_cli("-q train " + kSmoke + " --seeds 1 --methods ppo,ppo_l2,ppo_si,ppo_ewc --set l2.lambda=3" +
+                           " --set si.lambda=0.5 --out " + dir.file("own"));
+  INFO(own.err);
+  REQUIRE(own.status == 0);
+  CHECK(run_labels(dir.path() / "own") == std::set<std::string>{"ppo,0", "ppo_l2,3", "ppo_si,0.5", "ppo_ewc,5000"});
+  CHECK(own.out.find("PPO+SI λ=0.5 (n=1)") != std::string::npos);
+  const auto all = run_cli("-q train " + kSmoke + " --seeds 1 --methods ppo,ppo_mas,ppo_l2_init --lambda 2,4 --out " +
+                           dir.file("all"));
+  REQUIRE(all.status == 0);
+  CHECK(run_labels(dir.path() / "all") ==
+        std::set<std::string>{"ppo,0", "ppo_mas,2", "ppo_mas,4", "ppo_l2_init,2", "ppo_l2_init,4"});
+  otec::test::expect_input_error(run_cli("-q train " + kSmoke + " --methods ppo,ppo_foo --out " + dir.file("x")),
+                                 "--methods: unknown method 'ppo_foo'");
+  otec::test::expect_input_error(
+      run_cli("-q train " + kSmoke + " --set experiment.methods=[ppo_bar] --out " + dir.file("x")), "ppo_bar");
+  otec::test::expect_input_error(run_cli("-q train " + kSmoke + " --set si.damping=0 --out " + dir.file("x")),
+                                 "si.damping");
+  otec::test::expect_input_error(run_cli("-q train " + kSmoke + " --set mas.lambda=-1 --out " + dir.file("x")),
+                                 "mas.lambda");
+  CHECK_FALSE(fs::exists(dir.path() / "x"));
+  const auto help = run_cli("train --help");
+  CHECK(help.out.find("ppo_si          [si] ") != std::string::npos);
+}
+
+TEST_CASE("ablate --method sweeps any regularized method and its λ = 0 rows are PPO rows", "[cli][ablate][methods]") {
+  TempDir dir;
+  const auto si = run_cli("-q ablate " + kSmoke + " --method ppo_si --lambda 0,5 --seeds 1,2 --out " + dir.file("si"));
+  INFO(si.err);
+  REQUIRE(si.status == 0);
+  CHECK(si.out.find("Table V analogue: PPO+SI strength λ") != std::string::npos);
+  CHECK(run_labels(dir.path() / "si") == std::set<std::string>{"ppo_si,0", "ppo_si,5"});
+  REQUIRE(run_cli("-q train " + kSmoke + " --methods ppo --seeds 1,2 --out " + dir.file("ppo")).status == 0);
+  std::set<std::string> ppo, si0;
+  for (const auto& row : lines(slurp(dir.path() / "ppo/rewards.csv"))) {
+    if (row.rfind("ppo,0,", 0) == 0) ppo.insert(row.substr(6));
+  }
+  for (const auto& row : lines(slurp(dir.path() / "si/rewards.csv"))) {
+    if (row.rfind("ppo_si,0,", 0) == 0) si0.insert(row.substr(9));
+  }
+  CHECK(ppo.size() == 2 * 4 * 4);
+  CHECK(si0 == ppo);
+  otec::test::expect_input_error(run_cli("-q ablate " + kSmoke + " --method ppo --out " + dir.file("x")),
+                                 "--method ppo: has no strength");
+  otec::test::expect_input_error(run_cli("-q ablate " + kSmoke + " --method sgd --out " + dir.file("x")),
+                                 "--method: unknown method 'sgd'");
+}
+
+TEST_CASE("every method survives interrupt → --resume with identical bytes, and eval reads its checkpoints",
+          "[cli][methods][resume]") {
+  TempDir dir;
+  // All seven runs at once (one thread each), long enough to be stopped after their first task.
+  const std::string flags = " --methods " + kAllMethods + " --lambda 20 --seeds 3 --threads 7" +
+                            " --set experiment.timesteps_per_task=12000 --set network.hidden=[32,32]";
+  const auto whole = run_cli("-q train " + kSmoke + flags + " --out " + dir.file("whole"));
+  INFO(whole.err);
+  REQUIRE(whole.status == 0);
+
+  const std::string cut = dir.file("cut");
+  const std::string marker = cut + "/.checkpoints.partial/ppo_si_l20_s3/after_T1.nc";
+  const auto first = otec::test::interrupt_when("-q train " + kSmoke + flags + " --out " + cut, marker, "INT");
+  INFO(first.err);
+  REQUIRE(first.status == 130);
+  const auto statuses = lines(slurp(fs::path(cut) / "runs.csv"));
+  std::size_t interrupted = 0;
+  for (const auto& row : statuses) interrupted += row.find(",interrupted,") != std::string::npos ? 1 : 0;
+  CHECK(interrupted >= 4);  // most runs were stopped in the middle
+  const auto last = run_cli("-q train " + kSmoke + flags + " --out " + cut + " --resume");
+  INFO(last.err);
+  REQUIRE(last.status == 0);
+  for (const char* file : otec::test::kResultFiles) {
+    INFO(file);
+    CHECK(slurp(fs::path(cut) / file) == slurp(dir.path() / "whole" / file));
+  }
+
+  const auto ev = run_cli("-q eval --checkpoints " + cut + "/checkpoints --out " + dir.file("ev"));
+  INFO(ev.err);
+  REQUIRE(ev.status == 0);
+  std::set<std::string> final_rows, evaluated;
+  const auto rewards = lines(slurp(dir.path() / "whole/rewards.csv"));
+  for (const auto& row : rewards) {
+    if (row.find(",T4,T") != std::string::npos) final_rows.insert(row);
+  }
+  const auto ev_rows = lines(slurp(dir.path() / "ev/rewards.csv"));
+  evaluated.insert(ev_rows.begin() + 1, ev_rows.end());
+  CHECK(final_rows.size() == 7 * 4);
+  CHECK(evaluated == final_rows);
+}
