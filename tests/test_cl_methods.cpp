@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstring>
 
+#include "core/cl/agem.hpp"
+#include "core/cl/behaviour_cloning.hpp"
 #include "core/cl/l2.hpp"
 #include "core/cl/l2_init.hpp"
 #include "core/cl/mas.hpp"
@@ -162,7 +164,7 @@ TEST_CASE("L2 anchors every regularized parameter at the latest task, L2-init at
   CHECK(init.importance() == Eigen::VectorXf::Ones(t.params.size()));  // critic included when asked
 }
 
-TEST_CASE("every penalty method with λ = 0 gives PPO's results bit for bit", "[cl][lambda0]") {
+TEST_CASE("every method with a strength gives PPO's results bit for bit at λ = 0", "[cl][lambda0]") {
   const Config config = load_config(kSmoke, {"experiment.timesteps_per_task=128"});
   const ExperimentData data = prepare_experiment(config);
   const std::vector<std::size_t> tasks = {0, 1, 2};
@@ -170,7 +172,9 @@ TEST_CASE("every penalty method with λ = 0 gives PPO's results bit for bit", "[
   RunObserver keep_ppo;
   keep_ppo.task_done = [&](const TaskSnapshot& s) { ppo_params = s.agent.parameters(); };
   const RunResult ppo = run_protocol(config, data, {"ppo", 0, 7}, tasks, nullptr, keep_ppo);
-  for (const char* method : kPenaltyMethods) {
+  std::vector<std::string> methods(std::begin(kPenaltyMethods), std::end(kPenaltyMethods));
+  methods.emplace_back("ppo_bc");
+  for (const auto& method : methods) {
     INFO(method);
     Eigen::VectorXf params;
     RunObserver keep;
@@ -239,6 +243,9 @@ TEST_CASE("a method's state survives state() and restore(), and the method list 
   CHECK(copy.path_integral() == si.path_integral());
   CHECK(copy.penalty(t.params) == si.penalty(t.params));
 
+  CHECK(make_regularizer({"ppo_bc", 1.0, 1}, Config{}) != nullptr);
+  CHECK(make_regularizer({"ppo_agem", 0.0, 1}, Config{}) != nullptr);
+  CHECK_FALSE(has_strength("ppo_agem"));
   for (const char* method : kPenaltyMethods) {
     INFO(method);
     CHECK(has_strength(method));
@@ -247,4 +254,111 @@ TEST_CASE("a method's state survives state() and restore(), and the method list 
   CHECK_FALSE(has_strength("ppo"));
   CHECK(make_regularizer({"ppo", 0.0, 1}, Config{}) == nullptr);
   CHECK_THROWS_WITH(method_info("ppo_foo"), Catch::Contains("unknown method 'ppo_foo'"));
+}
+
+TEST_CASE("the behaviour-cloning term's gradient matches finite differences", "[cl][bc][gradient]") {
+  const TinyNet t;
+  // Samples: the state, then μ* and log σ* (as the memory keeps them), made up.
+  Eigen::MatrixXf samples(4 + 2 * kActionSize, t.states.cols());
+  samples.topRows(4) = t.states;
+  for (Eigen::Index i = 0; i < samples.cols(); ++i) {
+    for (Eigen::Index d = 0; d < 2 * kActionSize; ++d)
+      samples(4 + d, i) = 0.1F * static_cast<float>((i + d) % 5) - 0.2F;
+  }
+  MlpWorkspace<float> ws(t.net.actor().shape(), samples.cols());
+  Eigen::MatrixXf d_mean(kActionSize, samples.cols());
+  Eigen::VectorXf gradient = Eigen::VectorXf::Zero(t.params.size());
+  const double lambda = 3.0;
+  behaviour_cloning_loss(t.net, t.params.data(), samples, lambda, ws, d_mean, gradient.data());
+  // Central differences at h and h/2, Richardson-extrapolated (error O(h⁴)): float forward
+  // passes leave too little precision for a small h.
+  auto central = [&](Eigen::Index i, float h) {
+    Eigen::VectorXf plus = t.params, minus = t.params;
+    plus[i] += h;
+    minus[i] -= h;
+    return (behaviour_cloning_loss(t.net, plus.data(), samples, lambda, ws, d_mean, nullptr) -
+            behaviour_cloning_loss(t.net, minus.data(), samples, lambda, ws, d_mean, nullptr)) /
+           (2.0 * static_cast<double>(h));
+  };
+  for (Eigen::Index i = 0; i < t.net.policy_count(); i += 3) {
+    const double numeric = (4.0 * central(i, 1e-2F) - central(i, 2e-2F)) / 3.0;
+    INFO("parameter " << i);
+    CHECK(gradient[i] == Approx(numeric).epsilon(2e-3).margin(1e-5));
+  }
+  CHECK(gradient.tail(t.params.size() - t.net.policy_count()).isZero());  // the critic is not involved
+}
+
+TEST_CASE("A-GEM's projection never points against g_ref and leaves g alone when they agree", "[cl][agem]") {
+  Rng rng(12);
+  for (int trial = 0; trial < 50; ++trial) {
+    Eigen::VectorXf g(40), ref(40);
+    for (Eigen::Index i = 0; i < 40; ++i) {
+      g[i] = static_cast<float>(rng.normal());
+      ref[i] = static_cast<float>(rng.normal());
+    }
+    const Eigen::VectorXf original = g;
+    const double dot = g.cast<double>().dot(ref.cast<double>());
+    agem_project(g, ref);
+    INFO("trial " << trial << ", g·g_ref " << dot);
+    if (dot >= 0) {
+      CHECK(g == original);
+    } else {
+      CHECK(g.cast<double>().dot(ref.cast<double>()) >= -1e-5 * ref.norm() * original.norm());
+      const Eigen::VectorXf expected = original - static_cast<float>(dot / ref.cast<double>().squaredNorm()) * ref;
+      CHECK((g - expected).cwiseAbs().maxCoeff() < 1e-6F);
+    }
+  }
+}
+
+TEST_CASE("A-GEM inside PPO: the projected gradient agrees with its memory's reference gradient", "[cl][agem]") {
+  const Config config = load_config(kSmoke, {"experiment.timesteps_per_task=64"});
+  const ExperimentData data = prepare_experiment(config);
+  PpoAgent agent(4, config.network, config.ppo, 5);
+  Agem agem(config.agem, config.ppo, 5);
+  OtecEnv env(data.train[0], config.env);
+  agem.start_task({agent.network(), agent.parameters()});
+  agent.train_task(env, 64, &agem, nullptr);
+  agem.end_task(
+      {agent.network(), agent.parameters(), agent.buffer().observations, agent.fisher_rng(), &agent.buffer()});
+  CHECK(agem.memory().size() == std::min<Eigen::Index>(config.agem.memory_per_task, config.ppo.n_steps));
+  agem.start_task({agent.network(), agent.parameters()});
+  Rng rng(8);
+  int projected = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    Eigen::VectorXf g(agent.parameters().size());
+    for (Eigen::Index i = 0; i < g.size(); ++i) g[i] = static_cast<float>(rng.normal());
+    const Eigen::VectorXf original = g;
+    agem.add_gradient(agent.parameters(), g);
+    const Eigen::VectorXf& ref = agem.reference_gradient();
+    CHECK(ref.tail(g.size() - agent.network().policy_count()).isZero());  // the actor's loss alone
+    CHECK(g.cast<double>().dot(ref.cast<double>()) >= -1e-5 * ref.norm() * original.norm());
+    projected += g == original ? 0 : 1;
+  }
+  CHECK(projected > 0);  // random gradients point against g_ref about half the time
+  CHECK(projected < 20);
+}
+
+TEST_CASE("with a huge λ behaviour cloning keeps the actor's outputs on remembered states", "[cl][bc]") {
+  const Config config = load_config(kSmoke, {"experiment.timesteps_per_task=512"});
+  const ExperimentData data = prepare_experiment(config);
+  // Mean squared distance of μ and log σ from what the memory holds, after the second task.
+  auto distance = [&](double lambda) {
+    const RunSpec spec{"ppo_bc", lambda, 11};
+    const auto regularizer = make_regularizer(spec, config);
+    Eigen::VectorXf last;
+    RunObserver observer;
+    observer.task_done = [&last](const TaskSnapshot& s) { last = s.agent.parameters(); };
+    run_protocol(config, data, spec, {0, 3}, regularizer.get(), observer);
+    const auto& bc = dynamic_cast<const BehaviourCloning&>(*regularizer);
+    const ActorCritic<float> net(4, config.network);
+    // Only the first task's memory counts: the second's was stored after training on it.
+    const Eigen::MatrixXf first = bc.memory().data().leftCols(bc.memory().size() / 2);
+    MlpWorkspace<float> ws(net.actor().shape(), first.cols());
+    Eigen::MatrixXf d_mean(kActionSize, first.cols());
+    return behaviour_cloning_loss(net, last.data(), first, 1.0, ws, d_mean, nullptr);
+  };
+  const double free = distance(0.0);
+  const double held = distance(1e4);
+  INFO("mean squared output distance on T1's memory: λ = 0 " << free << ", λ = 1e4 " << held);
+  CHECK(held < 0.1 * free);
 }

@@ -16,7 +16,7 @@ namespace {
 
 namespace fs = std::filesystem;
 const std::string kSmoke = std::string(OTEC_SOURCE_DIR) + "/configs/smoke.yaml";
-const std::string kAllMethods = "ppo,ppo_ewc,ppo_online_ewc,ppo_l2,ppo_l2_init,ppo_mas,ppo_si";
+const std::string kAllMethods = "ppo,ppo_ewc,ppo_online_ewc,ppo_l2,ppo_l2_init,ppo_mas,ppo_si,ppo_bc,ppo_agem";
 
 // The `method,lambda` prefixes of runs.csv's rows.
 std::set<std::string> run_labels(const fs::path& out) {
@@ -81,8 +81,8 @@ TEST_CASE("ablate --method sweeps any regularized method and its λ = 0 rows are
 TEST_CASE("every method survives interrupt → --resume with identical bytes, and eval reads its checkpoints",
           "[cli][methods][resume]") {
   TempDir dir;
-  // All seven runs at once (one thread each), long enough to be stopped after their first task.
-  const std::string flags = " --methods " + kAllMethods + " --lambda 20 --seeds 3 --threads 7" +
+  // All nine runs at once (one thread each), long enough to be stopped after their first task.
+  const std::string flags = " --methods " + kAllMethods + " --lambda 20 --seeds 3 --threads 9" +
                             " --set experiment.timesteps_per_task=12000 --set network.hidden=[32,32]";
   const auto whole = run_cli("-q train " + kSmoke + flags + " --out " + dir.file("whole"));
   INFO(whole.err);
@@ -115,6 +115,6 @@ TEST_CASE("every method survives interrupt → --resume with identical bytes, an
   }
   const auto ev_rows = lines(slurp(dir.path() / "ev/rewards.csv"));
   evaluated.insert(ev_rows.begin() + 1, ev_rows.end());
-  CHECK(final_rows.size() == 7 * 4);
+  CHECK(final_rows.size() == 9 * 4);
   CHECK(evaluated == final_rows);
 }

@@ -104,7 +104,7 @@ TEST_CASE("Fisher modes on a hand-made two-task example", "[cl][ewc]") {
   const Ewc online = make("online");
   CHECK(online.anchors()[0].fisher == vec({3.5f, 1.5f}));
   CHECK(online.penalty(theta) == Approx(3.5 * 1 + 1.5 * 4));
-  const Ewc separate = make("separate");
+  Ewc separate = make("separate");
   REQUIRE(separate.anchors().size() == 2);
   CHECK(separate.penalty(theta) == Approx((1 * 4 + 2 * 9) + (3 * 1 + 0.5 * 4)));
   Eigen::VectorXf g = Eigen::VectorXf::Zero(2);

@@ -57,8 +57,7 @@ double Ewc::penalty(const Eigen::Ref<const Eigen::VectorXf>& parameters) const {
   return lambda_ * total;
 }
 
-void Ewc::add_gradient(const Eigen::Ref<const Eigen::VectorXf>& parameters,
-                       Eigen::Ref<Eigen::VectorXf> gradient) const {
+void Ewc::add_gradient(const Eigen::Ref<const Eigen::VectorXf>& parameters, Eigen::Ref<Eigen::VectorXf> gradient) {
   // λ = 0 adds nothing at all, so that PPO+EWC(λ=0) is PPO bit for bit.
   if (lambda_ == 0.0) return;
   const auto scale = static_cast<float>(2.0 * lambda_);

@@ -29,8 +29,7 @@ class Ewc final : public Regularizer {
   Ewc(double lambda, const EwcConfig& config);
 
   double penalty(const Eigen::Ref<const Eigen::VectorXf>& parameters) const override;
-  void add_gradient(const Eigen::Ref<const Eigen::VectorXf>& parameters,
-                    Eigen::Ref<Eigen::VectorXf> gradient) const override;
+  void add_gradient(const Eigen::Ref<const Eigen::VectorXf>& parameters, Eigen::Ref<Eigen::VectorXf> gradient) override;
   void end_task(const TaskEnd& task) override;
 
   // Combines one task's Fisher with what came before, as the mode says.

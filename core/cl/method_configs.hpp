@@ -37,6 +37,27 @@ struct SiConfig {
   bool regularize_critic = false;  // also anchor the critic
 };
 
+// `bc`: behaviour-cloning replay, λ·mean over a memory minibatch of ‖μ(s) − μ*(s)‖² + ‖log σ − log σ*‖².
+struct BcConfig {
+  double lambda = 1.0;        // strength λ
+  int memory_per_task = 256;  // states kept from each task's final rollout (with the actor's outputs then)
+};
+
+// `agem`: A-GEM, the PPO gradient projected so it does not raise the actor's loss on a memory minibatch.
+struct AgemConfig {
+  int memory_per_task = 256;  // transitions kept from each task's final rollout
+};
+
+inline void describe(ConfigVisitor& v, BcConfig& c) {
+  v.field({"lambda", &c.lambda, "strength λ of ppo_bc when experiment.lambda is empty"});
+  v.field({"memory_per_task", &c.memory_per_task,
+           "states kept from each task's final rollout, with the actor's μ and log σ then (at most ppo.n_steps)"});
+}
+inline void describe(ConfigVisitor& v, AgemConfig& c) {
+  v.field({"memory_per_task", &c.memory_per_task,
+           "transitions (s, a, log π, advantage) kept from each task's final rollout (at most ppo.n_steps)"});
+}
+
 inline void describe(ConfigVisitor& v, L2Config& c) {
   v.field({"lambda", &c.lambda, "strength λ of ppo_l2 when experiment.lambda is empty"});
   v.field({"regularize_critic", &c.regularize_critic, "also anchor the critic"});

@@ -6,13 +6,16 @@ namespace otec {
 
 const std::vector<MethodInfo>& known_methods() {
   static const std::vector<MethodInfo> methods = {
-      {"ppo", "PPO", "", "fine-tuning: PPO carried from task to task, nothing added"},
+      {"ppo", "PPO", "", "fine-tuning: PPO carried from task to task, nothing added", false},
       {"ppo_ewc", "PPO+EWC", "ewc", "λ·Σ F(θ − θ*)², F the diagonal Fisher (paper Eq. 11-12)"},
       {"ppo_online_ewc", "PPO+online EWC", "online_ewc", "EWC with one running Fisher F ← γF + F_k"},
       {"ppo_l2", "PPO+L2", "l2", "λ·Σ(θ − θ*)² toward the parameters after the latest task"},
       {"ppo_l2_init", "PPO+L2-init", "l2_init", "λ·Σ(θ − θ₀)² toward the initial parameters, from the first task"},
       {"ppo_mas", "PPO+MAS", "mas", "λ·Σ Ω(θ − θ*)², Ω = mean |∂(‖μ‖² + ‖log σ‖²)/∂θ|, summed over tasks"},
       {"ppo_si", "PPO+SI", "si", "λ·Σ Ω(θ − θ*)², Ω from the path integral −Σ g·Δθ of each task"},
+      {"ppo_bc", "PPO+BC", "bc", "λ·mean ‖μ(s) − μ*(s)‖² + ‖log σ − log σ*‖² on a memory minibatch of past states"},
+      {"ppo_agem", "PPO+A-GEM", "agem", "PPO gradient projected not to raise the actor's loss on past transitions",
+       false},
   };
   return methods;
 }
@@ -30,6 +33,6 @@ const MethodInfo& method_info(const std::string& name) {
   throw InputError("unknown method '" + name + "' (" + known_method_names() + ")");
 }
 
-bool has_strength(const std::string& method) { return !method_info(method).section.empty(); }
+bool has_strength(const std::string& method) { return method_info(method).strength; }
 
 }  // namespace otec

@@ -14,7 +14,7 @@ double QuadraticPenalty::penalty(const Eigen::Ref<const Eigen::VectorXf>& parame
 }
 
 void QuadraticPenalty::add_gradient(const Eigen::Ref<const Eigen::VectorXf>& parameters,
-                                    Eigen::Ref<Eigen::VectorXf> gradient) const {
+                                    Eigen::Ref<Eigen::VectorXf> gradient) {
   // λ = 0 (or no anchor yet) adds nothing at all, so the run is PPO's bit for bit.
   if (lambda_ == 0.0 || anchor_.size() == 0) return;
   gradient.array() += static_cast<float>(2.0 * lambda_) * importance_.array() * (parameters - anchor_).array();

@@ -18,8 +18,7 @@ class QuadraticPenalty : public Regularizer {
   explicit QuadraticPenalty(double lambda) : lambda_(lambda) {}
 
   double penalty(const Eigen::Ref<const Eigen::VectorXf>& parameters) const override;
-  void add_gradient(const Eigen::Ref<const Eigen::VectorXf>& parameters,
-                    Eigen::Ref<Eigen::VectorXf> gradient) const override;
+  void add_gradient(const Eigen::Ref<const Eigen::VectorXf>& parameters, Eigen::Ref<Eigen::VectorXf> gradient) override;
   std::vector<NamedVector> state() const override;
   void restore(const std::vector<NamedVector>& state) override;
 

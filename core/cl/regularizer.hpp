@@ -9,6 +9,7 @@
 
 #include "core/common/rng.hpp"
 #include "core/rl/actor_critic.hpp"
+#include "core/rl/rollout_buffer.hpp"
 
 namespace otec {
 
@@ -22,11 +23,12 @@ struct TaskStart {
 struct TaskEnd {
   const ActorCritic<float>& network;
   const Eigen::VectorXf& parameters;
-  const Eigen::MatrixXf& final_rollout_states;  // observations × n_steps of the task's last rollout
-  Rng& rng;                                     // for a ~ π(·|s) in the Fisher
+  const Eigen::MatrixXf& final_rollout_states;   // observations × n_steps of the task's last rollout
+  Rng& rng;                                      // for a ~ π(·|s) in the Fisher
+  const RolloutBuffer* final_rollout = nullptr;  // the whole last rollout, advantages included
 };
 
-// One vector of a method's state (importance, anchor, running sums), for checkpoints.
+// One vector of a method's state (importance, anchor, running sums, memories), for checkpoints.
 struct NamedVector {
   std::string name;
   Eigen::VectorXf values;
@@ -36,8 +38,10 @@ class Regularizer {
  public:
   virtual ~Regularizer() = default;
   virtual double penalty(const Eigen::Ref<const Eigen::VectorXf>& parameters) const = 0;
+  // Adds the method's term to a minibatch's gradient, which holds PPO's own gradient already
+  // (so a method may also reshape it, as A-GEM's projection does).
   virtual void add_gradient(const Eigen::Ref<const Eigen::VectorXf>& parameters,
-                            Eigen::Ref<Eigen::VectorXf> gradient) const = 0;
+                            Eigen::Ref<Eigen::VectorXf> gradient) = 0;
   // Before each task's training.
   virtual void start_task(const TaskStart& /*task*/) {}
   // Whether after_step wants every optimizer step (PPO then keeps the minibatch's own gradient).

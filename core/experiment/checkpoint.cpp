@@ -138,10 +138,12 @@ std::string netcdf_bytes(const std::string& path, const Checkpoint& c) {
     std::vector<int> v_state;
     std::vector<std::string> state_names;
     for (const auto& v : c.method_state) {
-      if (v.values.size() != c.parameters.size())
-        throw RunError("checkpoint: method state " + v.name + " has the wrong size");
+      // Per-parameter vectors (importance, anchor, ...) on the parameter axis; memories on their own.
       const std::string name = "cl_" + v.name, long_name = "continual-learning method state: " + v.name;
-      v_state.push_back(nc.var(name.c_str(), NC_FLOAT, {params}, long_name.c_str()));
+      const int dim = v.values.size() == c.parameters.size()
+                          ? params
+                          : nc.dim((name + "_length").c_str(), static_cast<std::size_t>(v.values.size()));
+      v_state.push_back(nc.var(name.c_str(), NC_FLOAT, {dim}, long_name.c_str()));
       state_names.push_back(v.name);
     }
     const int v_mean =
@@ -354,7 +356,10 @@ Checkpoint read_checkpoint(const std::filesystem::path& path) {
                          Eigen::Map<const Eigen::VectorXd>(anchor.data() + offset, n).cast<float>()});
   }
   for (const auto& name : split_names(in.optional_text("method_state"))) {
-    c.method_state.push_back({name, in.floats(("cl_" + name).c_str(), n)});
+    const std::vector<double> values = in.doubles(("cl_" + name).c_str());
+    c.method_state.push_back(
+        {name,
+         Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size())).cast<float>()});
   }
   c.regime_names = split_names(in.text("regimes"));
   const std::vector<double> mean = in.doubles("standardization_mean"), std = in.doubles("standardization_std");

@@ -29,6 +29,8 @@ void describe(ConfigVisitor& v, Config& c) {
             [&c](ConfigVisitor& s) { describe(s, c.l2_init); });
   v.section("mas", "Memory Aware Synapses (ppo_mas)", [&c](ConfigVisitor& s) { describe(s, c.mas); });
   v.section("si", "Synaptic Intelligence (ppo_si)", [&c](ConfigVisitor& s) { describe(s, c.si); });
+  v.section("bc", "behaviour-cloning replay (ppo_bc)", [&c](ConfigVisitor& s) { describe(s, c.bc); });
+  v.section("agem", "A-GEM gradient projection (ppo_agem)", [&c](ConfigVisitor& s) { describe(s, c.agem); });
   v.section("experiment", "sequential protocol and runs", [&c](ConfigVisitor& s) { describe(s, c.experiment); });
 }
 
@@ -130,12 +132,15 @@ void validate_learning(const Config& c, const Checker& check) {
   const std::pair<const char*, double> strengths[] = {
       {"ewc.lambda", c.ewc.lambda}, {"online_ewc.lambda", c.online_ewc.lambda},
       {"l2.lambda", c.l2.lambda},   {"l2_init.lambda", c.l2_init.lambda},
-      {"mas.lambda", c.mas.lambda}, {"si.lambda", c.si.lambda}};
+      {"mas.lambda", c.mas.lambda}, {"si.lambda", c.si.lambda},
+      {"bc.lambda", c.bc.lambda}};
   for (const auto& [key, value] : strengths) {
     check.require(value >= 0, key, "must not be negative, got " + format_double(value));
   }
   check.require(c.online_ewc.decay >= 0 && c.online_ewc.decay <= 1, "online_ewc.decay", "must lie in [0, 1]");
   check.require(c.si.damping > 0, "si.damping", "must be positive, got " + format_double(c.si.damping));
+  check.require(c.bc.memory_per_task >= 1, "bc.memory_per_task", "must be at least 1");
+  check.require(c.agem.memory_per_task >= 1, "agem.memory_per_task", "must be at least 1");
 }
 
 }  // namespace
@@ -187,6 +192,7 @@ double method_strength(const Config& config, const std::string& method) {
   if (section == "l2_init") return config.l2_init.lambda;
   if (section == "mas") return config.mas.lambda;
   if (section == "si") return config.si.lambda;
+  if (section == "bc") return config.bc.lambda;
   return 0.0;
 }
 

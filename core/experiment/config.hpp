@@ -28,6 +28,8 @@ struct Config {
   L2InitConfig l2_init;
   MasConfig mas;
   SiConfig si;
+  BcConfig bc;
+  AgemConfig agem;
   ExperimentConfig experiment;
 };
 

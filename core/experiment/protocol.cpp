@@ -105,7 +105,8 @@ RunResult run_protocol(const Config& config, const ExperimentData& data, const R
       });
       // Algorithm 1, lines 16–17: the Fisher on the final rollout, then θ* ← θ.
       if (regularizer != nullptr) {
-        regularizer->end_task({agent.network(), agent.parameters(), agent.buffer().observations, agent.fisher_rng()});
+        regularizer->end_task(
+            {agent.network(), agent.parameters(), agent.buffer().observations, agent.fisher_rng(), &agent.buffer()});
       }
       result.rewards.push_back(evaluate_all(agent, data, config.env));
       if (observer.task_done) {

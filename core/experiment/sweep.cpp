@@ -5,6 +5,8 @@
 #include <mutex>
 #include <thread>
 
+#include "core/cl/agem.hpp"
+#include "core/cl/behaviour_cloning.hpp"
 #include "core/cl/ewc.hpp"
 #include "core/cl/l2.hpp"
 #include "core/cl/l2_init.hpp"
@@ -41,6 +43,9 @@ std::unique_ptr<Regularizer> make_regularizer(const RunSpec& spec, const Config&
   if (m == "ppo_l2_init") return std::make_unique<L2Init>(spec.lambda, config.l2_init);
   if (m == "ppo_mas") return std::make_unique<Mas>(spec.lambda, config.mas);
   if (m == "ppo_si") return std::make_unique<Si>(spec.lambda, config.si);
+  const auto seed = static_cast<std::uint64_t>(spec.seed);
+  if (m == "ppo_bc") return std::make_unique<BehaviourCloning>(spec.lambda, config.bc, seed, config.ppo.batch_size);
+  if (m == "ppo_agem") return std::make_unique<Agem>(config.agem, config.ppo, seed);
   return nullptr;
 }
 

@@ -18,7 +18,14 @@
 namespace otec {
 
 // Independent random streams of one seed, so that adding a use never shifts another.
-enum RngStream : std::uint64_t { kInitStream = 0, kActionStream = 1, kMinibatchStream = 2, kFisherStream = 3 };
+// A replay method's memory minibatches of task k draw from stream kMemoryStream + k.
+enum RngStream : std::uint64_t {
+  kInitStream = 0,
+  kActionStream = 1,
+  kMinibatchStream = 2,
+  kFisherStream = 3,
+  kMemoryStream = 1000
+};
 
 struct UpdateStats {
   PpoLossTerms last;     // terms of the last minibatch

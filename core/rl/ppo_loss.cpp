@@ -22,7 +22,9 @@ PpoLossTerms PpoLoss<Scalar>::evaluate(const Scalar* params, const PpoMinibatch<
   const auto scale = Scalar(1) / static_cast<Scalar>(n);
   const Scalar* log_std = params + network_.log_std_offset();
   const auto mean = network_.actor().forward(params, batch.observations, actor_ws_);
-  const auto value = network_.critic().forward(params + network_.critic_offset(), batch.observations, critic_ws_);
+  const Scalar* value = nullptr;  // V per sample (a 1 × n block: contiguous)
+  if (c.value)
+    value = network_.critic().forward(params + network_.critic_offset(), batch.observations, critic_ws_).data();
 
   // Minibatch advantage normalization with torch's unbiased std.
   Scalar adv_mean = 0, adv_std = 1;
@@ -48,7 +50,7 @@ PpoLossTerms PpoLoss<Scalar>::evaluate(const Scalar* params, const PpoMinibatch<
     if (std::abs(ratio - Scalar(1)) > eps) clipped += 1;
     // d(−min)/d log π: the unclipped branch carries r·Â; the clipped one is constant in θ.
     const Scalar g = unclipped <= surrogate ? -adv * ratio * scale : Scalar(0);
-    const Scalar err = value(0, i) - batch.returns[i];
+    const Scalar err = c.value ? value[i] - batch.returns[i] : Scalar(0);
     terms.value_loss += static_cast<double>(err * err * scale);
     if (gradient != nullptr) {
       Scalar dmu[kActionSize], dls[kActionSize];
@@ -69,8 +71,10 @@ PpoLossTerms PpoLoss<Scalar>::evaluate(const Scalar* params, const PpoMinibatch<
     for (int d = 0; d < kActionSize; ++d) {
       gradient[network_.log_std_offset() + d] += d_log_std[d] - static_cast<Scalar>(c.ent_coef);
     }
-    network_.critic().backward(params + network_.critic_offset(), batch.observations, d_value_.leftCols(n), critic_ws_,
-                               gradient + network_.critic_offset());
+    if (c.value) {
+      network_.critic().backward(params + network_.critic_offset(), batch.observations, d_value_.leftCols(n),
+                                 critic_ws_, gradient + network_.critic_offset());
+    }
   }
   return terms;
 }

@@ -25,6 +25,7 @@ struct PpoCoefficients {
   double vf_coef = 0.5;
   double ent_coef = 0.0;
   bool normalize_advantage = true;
+  bool value = true;  // the critic's loss and gradient too (A-GEM's reference wants the actor's loss alone)
 };
 
 struct PpoLossTerms {

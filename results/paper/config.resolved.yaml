@@ -99,6 +99,11 @@ si:
   lambda: 1
   damping: 0.1
   regularize_critic: false
+bc:
+  lambda: 1
+  memory_per_task: 256
+agem:
+  memory_per_task: 256
 experiment:
   timesteps_per_task: 3000
   seeds: [42, 43, 44, 45, 46]

@@ -1,0 +1,53 @@
+#pragma once
+// A-GEM (Chaudhry et al. 2019) for PPO: each task's end keeps `memory_per_task` transitions
+// (s, a, log π_old, advantage) of its final rollout; every PPO minibatch then draws a memory
+// minibatch of the same size, g_ref = ∇ of the actor's PPO loss on it, and when the PPO
+// gradient g would raise that loss (g·g_ref < 0) it is projected:
+//   g ← g − (g·g_ref / ‖g_ref‖²) g_ref,
+// before the method-free clip and Adam step. A-GEM has no strength λ.
+#include <Eigen/Dense>
+#include <cstdint>
+#include <optional>
+
+#include "core/cl/method_configs.hpp"
+#include "core/cl/regularizer.hpp"
+#include "core/cl/replay_memory.hpp"
+#include "core/rl/ppo_config.hpp"
+#include "core/rl/ppo_loss.hpp"
+
+namespace otec {
+
+// The projection itself: g unchanged when g·g_ref ≥ 0, else its component against g_ref removed.
+void agem_project(Eigen::Ref<Eigen::VectorXf> gradient, const Eigen::Ref<const Eigen::VectorXf>& reference);
+
+class Agem final : public Regularizer {
+ public:
+  Agem(const AgemConfig& config, const PpoConfig& ppo, std::uint64_t seed);
+
+  double penalty(const Eigen::Ref<const Eigen::VectorXf>& /*parameters*/) const override { return 0.0; }
+  void add_gradient(const Eigen::Ref<const Eigen::VectorXf>& parameters, Eigen::Ref<Eigen::VectorXf> gradient) override;
+  void start_task(const TaskStart& task) override;
+  void end_task(const TaskEnd& task) override;
+  std::vector<NamedVector> state() const override;
+  void restore(const std::vector<NamedVector>& state) override;
+
+  // The reference gradient of the last minibatch (for tests).
+  const Eigen::VectorXf& reference_gradient() const { return reference_; }
+  // Per transition: the state, the action, log π_old and the advantage. Checkpoints keep it
+  // as agem_memory and agem_layout = [observation size, tasks remembered].
+  const ReplayMemory& memory() const { return memory_; }
+
+ private:
+  AgemConfig config_;
+  PpoCoefficients coefficients_;
+  Eigen::Index batch_;
+  ReplayMemory memory_;
+  Eigen::Index observations_ = 0;
+  int tasks_done_ = 0;
+  std::optional<PpoLoss<float>> loss_;
+  Eigen::MatrixXf minibatch_;
+  Eigen::VectorXf log_probs_, advantages_;  // the minibatch's, contiguous for PpoLoss
+  Eigen::VectorXf reference_, zero_returns_;
+};
+
+}  // namespace otec

@@ -1,0 +1,89 @@
+#include "core/cl/behaviour_cloning.hpp"
+
+#include "core/cl/quadratic_penalty.hpp"
+#include "core/common/errors.hpp"
+
+namespace otec {
+
+BehaviourCloning::BehaviourCloning(double lambda, const BcConfig& config, std::uint64_t seed, Eigen::Index batch_size)
+    : lambda_(lambda), config_(config), batch_(batch_size), memory_(seed) {}
+
+void BehaviourCloning::start_task(const TaskStart& task) {
+  if (network_ == nullptr) {
+    network_ = &task.network;
+    observations_ = task.network.actor().shape().inputs();
+    workspace_.emplace(task.network.actor().shape(), batch_);
+    minibatch_ = Eigen::MatrixXf::Zero(observations_ + 2 * kActionSize, batch_);
+    d_mean_ = Eigen::MatrixXf::Zero(kActionSize, batch_);
+  }
+  memory_.start_task(tasks_done_);
+}
+
+double behaviour_cloning_loss(const ActorCritic<float>& network, const float* parameters,
+                              const Eigen::Ref<const Eigen::MatrixXf>& samples, double lambda, MlpWorkspace<float>& ws,
+                              Eigen::MatrixXf& d_mean, float* gradient) {
+  const Eigen::Index n = samples.cols();
+  const Eigen::Index obs = samples.rows() - 2 * kActionSize;
+  const auto states = samples.topRows(obs);
+  const auto targets = samples.middleRows(obs, kActionSize);
+  const auto target_log_std = samples.bottomRows(kActionSize);
+  const auto mean = network.actor().forward(parameters, states, ws);
+  const Eigen::Index ls = network.log_std_offset();
+  const Eigen::Map<const Eigen::VectorXf> log_std(parameters + ls, kActionSize);
+  const double loss = ((mean - targets).cast<double>().squaredNorm() +
+                       (target_log_std.colwise() - log_std).cast<double>().squaredNorm()) *
+                      lambda / static_cast<double>(n);
+  if (gradient != nullptr) {
+    const auto scale = static_cast<float>(2.0 * lambda / static_cast<double>(n));
+    d_mean.leftCols(n) = scale * (mean - targets);
+    network.actor().backward(parameters, states, d_mean.leftCols(n), ws, gradient);
+    for (Eigen::Index d = 0; d < kActionSize; ++d) {
+      gradient[ls + d] += scale * (static_cast<float>(n) * log_std[d] - target_log_std.row(d).sum());
+    }
+  }
+  return loss;
+}
+
+double BehaviourCloning::penalty(const Eigen::Ref<const Eigen::VectorXf>& parameters) const {
+  if (memory_.empty() || network_ == nullptr) return 0.0;
+  MlpWorkspace<float> ws(network_->actor().shape(), memory_.size());
+  Eigen::MatrixXf d_mean(kActionSize, memory_.size());
+  return behaviour_cloning_loss(*network_, parameters.data(), memory_.data(), lambda_, ws, d_mean, nullptr);
+}
+
+void BehaviourCloning::add_gradient(const Eigen::Ref<const Eigen::VectorXf>& parameters,
+                                    Eigen::Ref<Eigen::VectorXf> gradient) {
+  // λ = 0 (or nothing remembered yet) adds nothing and draws nothing: PPO bit for bit.
+  if (lambda_ == 0.0 || memory_.empty()) return;
+  memory_.draw(batch_, minibatch_);
+  behaviour_cloning_loss(*network_, parameters.data(), minibatch_, lambda_, *workspace_, d_mean_, gradient.data());
+}
+
+void BehaviourCloning::end_task(const TaskEnd& task) {
+  const Eigen::MatrixXf& states = task.final_rollout_states;
+  observations_ = states.rows();
+  MlpWorkspace<float> ws(task.network.actor().shape(), states.cols());
+  Eigen::MatrixXf samples(observations_ + 2 * kActionSize, states.cols());
+  samples.topRows(observations_) = states;
+  samples.middleRows(observations_, kActionSize) = task.network.actor().forward(task.parameters.data(), states, ws);
+  samples.bottomRows(kActionSize).colwise() = task.parameters.segment(task.network.log_std_offset(), kActionSize);
+  memory_.append(samples, config_.memory_per_task);
+  ++tasks_done_;
+}
+
+std::vector<NamedVector> BehaviourCloning::state() const {
+  if (memory_.empty()) return {};
+  const Eigen::Vector2f layout(static_cast<float>(observations_), static_cast<float>(tasks_done_));
+  return {memory_.state("bc_memory"), {"bc_layout", layout}};
+}
+
+void BehaviourCloning::restore(const std::vector<NamedVector>& state) {
+  if (state.empty()) return;
+  const Eigen::VectorXf& layout = state_vector(state, "bc_layout");
+  if (layout.size() != 2) throw InputError("checkpoint: bc_layout has the wrong size");
+  observations_ = static_cast<Eigen::Index>(layout[0]);
+  tasks_done_ = static_cast<int>(layout[1]);
+  memory_.restore(state, "bc_memory", observations_ + 2 * kActionSize);
+}
+
+}  // namespace otec

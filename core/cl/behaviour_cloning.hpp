@@ -1,0 +1,52 @@
+#pragma once
+// Behaviour-cloning replay (as in ClonEx, policy distillation): at each task's end the actor's
+// outputs on `memory_per_task` states of its final rollout are kept; while later tasks train,
+// every PPO minibatch is joined by a memory minibatch of the same size and the loss gains
+//   λ · mean_b (‖μ_θ(s_b) − μ*_b‖² + ‖log σ − log σ*_b‖²),
+// μ*, log σ* the outputs when s_b's task ended: one extra forward and backward of the actor.
+#include <Eigen/Dense>
+#include <cstdint>
+#include <optional>
+
+#include "core/cl/method_configs.hpp"
+#include "core/cl/regularizer.hpp"
+#include "core/cl/replay_memory.hpp"
+
+namespace otec {
+
+// λ·mean_b (‖μ_θ(s_b) − μ*_b‖² + ‖log σ − log σ*_b‖²) over the columns of `samples` (the state,
+// then μ*, then log σ*), with its gradient added to `gradient` when that is not null. `ws` and
+// `d_mean` (actions × at least samples.cols()) are the caller's buffers.
+double behaviour_cloning_loss(const ActorCritic<float>& network, const float* parameters,
+                              const Eigen::Ref<const Eigen::MatrixXf>& samples, double lambda, MlpWorkspace<float>& ws,
+                              Eigen::MatrixXf& d_mean, float* gradient);
+
+class BehaviourCloning final : public Regularizer {
+ public:
+  BehaviourCloning(double lambda, const BcConfig& config, std::uint64_t seed, Eigen::Index batch_size);
+
+  // Over the whole memory (for tests; training uses minibatches).
+  double penalty(const Eigen::Ref<const Eigen::VectorXf>& parameters) const override;
+  void add_gradient(const Eigen::Ref<const Eigen::VectorXf>& parameters, Eigen::Ref<Eigen::VectorXf> gradient) override;
+  void start_task(const TaskStart& task) override;
+  void end_task(const TaskEnd& task) override;
+  std::vector<NamedVector> state() const override;
+  void restore(const std::vector<NamedVector>& state) override;
+
+  // The memory: per sample the state, then μ* and log σ* (observations + 2·actions rows).
+  // Checkpoints keep it as bc_memory and bc_layout = [observation size, tasks remembered].
+  const ReplayMemory& memory() const { return memory_; }
+
+ private:
+  double lambda_;
+  BcConfig config_;
+  Eigen::Index batch_;
+  const ActorCritic<float>* network_ = nullptr;
+  ReplayMemory memory_;
+  Eigen::Index observations_ = 0;
+  int tasks_done_ = 0;
+  std::optional<MlpWorkspace<float>> workspace_;
+  Eigen::MatrixXf minibatch_, d_mean_;
+};
+
+}  // namespace otec

@@ -1,0 +1,36 @@
+#include "core/cl/replay_memory.hpp"
+
+#include <algorithm>
+
+#include "core/cl/quadratic_penalty.hpp"
+#include "core/common/errors.hpp"
+#include "core/rl/ppo_agent.hpp"
+
+namespace otec {
+
+void ReplayMemory::append(const Eigen::Ref<const Eigen::MatrixXf>& columns, Eigen::Index count) {
+  const Eigen::Index take = std::min(count, columns.cols());
+  if (data_.cols() == 0) data_.resize(columns.rows(), 0);
+  Eigen::MatrixXf grown(columns.rows(), data_.cols() + take);
+  grown << data_, columns.rightCols(take);
+  data_ = std::move(grown);
+}
+
+void ReplayMemory::start_task(int task) { rng_ = Rng(seed_, kMemoryStream + static_cast<std::uint64_t>(task)); }
+
+void ReplayMemory::draw(Eigen::Index batch, Eigen::MatrixXf& out) {
+  const auto n = static_cast<std::uint64_t>(data_.cols());
+  for (Eigen::Index b = 0; b < batch; ++b) out.col(b) = data_.col(static_cast<Eigen::Index>(rng_.below(n)));
+}
+
+NamedVector ReplayMemory::state(const std::string& name) const {
+  return {name, Eigen::Map<const Eigen::VectorXf>(data_.data(), data_.size())};
+}
+
+void ReplayMemory::restore(const std::vector<NamedVector>& state, const std::string& name, Eigen::Index rows) {
+  const Eigen::VectorXf& flat = state_vector(state, name);
+  if (rows <= 0 || flat.size() % rows != 0) throw InputError("checkpoint: memory '" + name + "' has the wrong size");
+  data_ = Eigen::Map<const Eigen::MatrixXf>(flat.data(), rows, flat.size() / rows);
+}
+
+}  // namespace otec
