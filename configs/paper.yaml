@@ -10,6 +10,7 @@ features:
   standardize: per_regime
   delta_t_scale: 40.0
 split: {train_fraction: 0.8}
+ewc: {lambda: 5000}  # the paper's λ (Table II); the swept default of ppo_ewc is 30
 regimes:
   - name: T1
     description: High-temperature stable (dry-season peak)

@@ -35,7 +35,7 @@ TEST_CASE("each method runs at its own strength unless --lambda sets all of them
                            " --set si.lambda=0.5 --out " + dir.file("own"));
   INFO(own.err);
   REQUIRE(own.status == 0);
-  CHECK(run_labels(dir.path() / "own") == std::set<std::string>{"ppo,0", "ppo_l2,3", "ppo_si,0.5", "ppo_ewc,5000"});
+  CHECK(run_labels(dir.path() / "own") == std::set<std::string>{"ppo,0", "ppo_l2,3", "ppo_si,0.5", "ppo_ewc,30"});
   CHECK(own.out.find("PPO+SI λ=0.5 (n=1)") != std::string::npos);
   const auto all = run_cli("-q train " + kSmoke + " --seeds 1 --methods ppo,ppo_mas,ppo_l2_init --lambda 2,4 --out " +
                            dir.file("all"));

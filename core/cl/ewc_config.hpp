@@ -11,11 +11,12 @@ struct EwcConfig {
   std::string fisher = "sum";      // sum | replace | online | separate: how task Fishers combine
   double online_decay = 1.0;       // γ of online EWC: F ← γ·F + F_k
   bool regularize_critic = false;  // also anchor the critic (importance (∂V/∂φ)²)
-  double lambda = 5000.0;          // strength λ (Eq. 12) when experiment.lambda is empty: the paper's
+  double lambda = 30.0;            // strength λ (Eq. 12) when experiment.lambda is empty (sweep, seeds 100-109)
 };
 
 inline void describe(ConfigVisitor& v, EwcConfig& c) {
-  v.field({"lambda", &c.lambda, "strength λ of ppo_ewc when experiment.lambda is empty (Eq. 12; the paper's 5000)"});
+  v.field({"lambda", &c.lambda,
+           "strength λ of ppo_ewc when experiment.lambda is empty (Eq. 12; configs/paper.yaml: the paper's 5000)"});
   v.field({"fisher",
            &c.fisher,
            "combining task Fishers: sum (F+F_k), replace (F_k), online (γF+F_k), separate",

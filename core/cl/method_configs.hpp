@@ -1,25 +1,27 @@
 #pragma once
 // The sections of the continual-learning methods beside EWC (DESIGN §8), each with its
-// strength λ (used when experiment.lambda / --lambda is empty) and its own parameters.
+// strength λ (used when experiment.lambda / --lambda is empty) and its own parameters. The
+// strengths are the best average performance A of scripts/sweep_strengths.sh (paper regimes,
+// seeds 100-109, never the reporting seeds 42-46).
 #include "core/common/config_schema.hpp"
 
 namespace otec {
 
 // `l2`: λ·Σ(θ − θ*)² toward the parameters after the latest task.
 struct L2Config {
-  double lambda = 1.0;             // strength λ
+  double lambda = 0.1;             // strength λ
   bool regularize_critic = false;  // also anchor the critic
 };
 
 // `l2_init`: λ·Σ(θ − θ₀)² toward the initial parameters, from the first task on.
 struct L2InitConfig {
-  double lambda = 1.0;             // strength λ
+  double lambda = 0.001;           // strength λ
   bool regularize_critic = false;  // also pull the critic
 };
 
 // `online_ewc`: EWC with one running Fisher F ← γ·F + F_k (Progress & Compress).
 struct OnlineEwcConfig {
-  double lambda = 5000.0;          // strength λ
+  double lambda = 10.0;            // strength λ
   double decay = 0.9;              // γ
   bool regularize_critic = false;  // also anchor the critic, importance (∂V/∂φ)²
 };
@@ -32,14 +34,14 @@ struct MasConfig {
 
 // `si`: Synaptic Intelligence, Ω += relu(ω / ((θ_end − θ_start)² + ξ)) with ω the path integral −Σ g·Δθ.
 struct SiConfig {
-  double lambda = 1.0;             // strength λ
+  double lambda = 100.0;           // strength λ
   double damping = 0.1;            // ξ
   bool regularize_critic = false;  // also anchor the critic
 };
 
 // `bc`: behaviour-cloning replay, λ·mean over a memory minibatch of ‖μ(s) − μ*(s)‖² + ‖log σ − log σ*‖².
 struct BcConfig {
-  double lambda = 1.0;        // strength λ
+  double lambda = 0.01;       // strength λ
   int memory_per_task = 256;  // states kept from each task's final rollout (with the actor's outputs then)
 };
 

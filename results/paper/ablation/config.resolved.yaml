@@ -83,24 +83,24 @@ ewc:
   online_decay: 1
   regularize_critic: false
 online_ewc:
-  lambda: 5000
+  lambda: 10
   decay: 0.9
   regularize_critic: false
 l2:
-  lambda: 1
+  lambda: 0.1
   regularize_critic: false
 l2_init:
-  lambda: 1
+  lambda: 0.001
   regularize_critic: false
 mas:
   lambda: 1
   regularize_critic: false
 si:
-  lambda: 1
+  lambda: 100
   damping: 0.1
   regularize_critic: false
 bc:
-  lambda: 1
+  lambda: 0.01
   memory_per_task: 256
 agem:
   memory_per_task: 256
