@@ -16,7 +16,8 @@ namespace {
 
 namespace fs = std::filesystem;
 const std::string kSmoke = std::string(OTEC_SOURCE_DIR) + "/configs/smoke.yaml";
-const std::string kAllMethods = "ppo,ppo_ewc,ppo_online_ewc,ppo_l2,ppo_l2_init,ppo_mas,ppo_si,ppo_bc,ppo_agem";
+const std::string kAllMethods =
+    "ppo,ppo_ewc,ppo_online_ewc,ppo_l2,ppo_l2_init,ppo_mas,ppo_si,ppo_bc,ppo_agem,single_task";
 
 // The `method,lambda` prefixes of runs.csv's rows.
 std::set<std::string> run_labels(const fs::path& out) {
@@ -81,8 +82,8 @@ TEST_CASE("ablate --method sweeps any regularized method and its λ = 0 rows are
 TEST_CASE("every method survives interrupt → --resume with identical bytes, and eval reads its checkpoints",
           "[cli][methods][resume]") {
   TempDir dir;
-  // All nine runs at once (one thread each), long enough to be stopped after their first task.
-  const std::string flags = " --methods " + kAllMethods + " --lambda 20 --seeds 3 --threads 9" +
+  // All ten runs at once (one thread each), long enough to be stopped after their first task.
+  const std::string flags = " --methods " + kAllMethods + " --lambda 20 --seeds 3 --threads 10" +
                             " --set experiment.timesteps_per_task=12000 --set network.hidden=[32,32]";
   const auto whole = run_cli("-q train " + kSmoke + flags + " --out " + dir.file("whole"));
   INFO(whole.err);
@@ -115,6 +116,39 @@ TEST_CASE("every method survives interrupt → --resume with identical bytes, an
   }
   const auto ev_rows = lines(slurp(dir.path() / "ev/rewards.csv"));
   evaluated.insert(ev_rows.begin() + 1, ev_rows.end());
-  CHECK(final_rows.size() == 9 * 4);
+  CHECK(final_rows.size() == 10 * 4);
   CHECK(evaluated == final_rows);
+}
+
+TEST_CASE("single_task's row for task k is a fresh one-task run on T_k", "[cli][methods][single_task]") {
+  TempDir dir;
+  REQUIRE(run_cli("-q train " + kSmoke + " --methods single_task --seeds 2 --out " + dir.file("st")).status == 0);
+  const auto rows = lines(slurp(dir.path() / "st/rewards.csv"));
+  const auto curve = lines(slurp(dir.path() / "st/learning_curves.csv"));
+  for (const char* task : {"T1", "T2", "T3", "T4"}) {
+    INFO(task);
+    const std::string one = dir.file(std::string("one_") + task);
+    REQUIRE(run_cli("-q train " + kSmoke + " --methods ppo --seeds 2 --tasks " + task + " --out " + one).status == 0);
+    // R on every regime: the same numbers, row by row.
+    std::set<std::string> reference, single;
+    for (const auto& row : lines(slurp(fs::path(one) / "rewards.csv"))) {
+      if (row.rfind("ppo,0,2,", 0) == 0) reference.insert(row.substr(8));
+    }
+    for (const auto& row : rows) {
+      if (row.rfind(std::string("single_task,0,2,") + task + ",", 0) == 0) single.insert(row.substr(16));
+    }
+    CHECK(reference.size() == 4);
+    CHECK(single == reference);
+    // The learning curve during task k: the same rewards (its steps continue the run's count).
+    std::vector<std::string> ref_rewards, st_rewards;
+    for (const auto& row : lines(slurp(fs::path(one) / "learning_curves.csv"))) {
+      if (row.rfind("ppo,0,2,", 0) == 0) ref_rewards.push_back(row.substr(row.rfind(',', row.rfind(',') - 1)));
+    }
+    for (const auto& row : curve) {
+      if (row.rfind(std::string("single_task,0,2,") + task + ",", 0) == 0)
+        st_rewards.push_back(row.substr(row.rfind(',', row.rfind(',') - 1)));
+    }
+    CHECK(!ref_rewards.empty());
+    CHECK(st_rewards == ref_rewards);
+  }
 }

@@ -16,6 +16,8 @@ const std::vector<MethodInfo>& known_methods() {
       {"ppo_bc", "PPO+BC", "bc", "λ·mean ‖μ(s) − μ*(s)‖² + ‖log σ − log σ*‖² on a memory minibatch of past states"},
       {"ppo_agem", "PPO+A-GEM", "agem", "PPO gradient projected not to raise the actor's loss on past transitions",
        false},
+      {"single_task", "single-task", "", "reference: a fresh PPO agent (same seed) trained on each task alone", false,
+       true},
   };
   return methods;
 }

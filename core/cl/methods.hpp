@@ -7,11 +7,12 @@
 namespace otec {
 
 struct MethodInfo {
-  std::string name;      // as in the CSVs: ppo, ppo_ewc, ...
-  std::string display;   // in tables: PPO, PPO+EWC, ...
-  std::string section;   // the config section of its strength and parameters ("" for ppo)
-  std::string meaning;   // one line, for --help and the README
-  bool strength = true;  // whether it has a strength λ (PPO and A-GEM run once per seed, at λ = 0)
+  std::string name;             // as in the CSVs: ppo, ppo_ewc, ...
+  std::string display;          // in tables: PPO, PPO+EWC, ...
+  std::string section;          // the config section of its strength and parameters ("" for ppo)
+  std::string meaning;          // one line, for --help and the README
+  bool strength = true;         // whether it has a strength λ (PPO, A-GEM and the references run at λ = 0)
+  bool fresh_per_task = false;  // the single-task reference: a fresh agent (same seed) for every task
 };
 
 const std::vector<MethodInfo>& known_methods();
@@ -19,7 +20,7 @@ const std::vector<MethodInfo>& known_methods();
 const MethodInfo& method_info(const std::string& name);
 // "ppo, ppo_ewc, ..." for messages.
 std::string known_method_names();
-// Whether the method has a strength λ (PPO and A-GEM run once per seed, at λ = 0).
+// Whether the method has a strength λ (PPO, A-GEM and the references run once per seed, at λ = 0).
 bool has_strength(const std::string& method);
 
 }  // namespace otec

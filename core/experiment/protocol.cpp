@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "core/cl/methods.hpp"
 #include "core/common/errors.hpp"
@@ -78,10 +79,16 @@ RunResult run_protocol(const Config& config, const ExperimentData& data, const R
                        const std::vector<std::size_t>& tasks, Regularizer* regularizer, const RunObserver& observer,
                        const ResumePoint* resume) {
   RunResult result;
-  PpoAgent agent(static_cast<int>(kFeatureCount), config.network, config.ppo, static_cast<std::uint64_t>(spec.seed));
+  const auto fresh_agent = [&] {
+    return std::make_unique<PpoAgent>(static_cast<int>(kFeatureCount), config.network, config.ppo,
+                                      static_cast<std::uint64_t>(spec.seed));
+  };
+  // The single-task reference trains a fresh agent (same seed) on each task alone.
+  const bool fresh_per_task = method_info(spec.method).fresh_per_task;
+  std::unique_ptr<PpoAgent> owner = fresh_agent();
   if (resume != nullptr) {
     result = resume->history;
-    resume->restore(agent, regularizer);
+    resume->restore(*owner, regularizer);
   }
   result.spec = spec;
   result.tasks = tasks;
@@ -93,6 +100,8 @@ RunResult run_protocol(const Config& config, const ExperimentData& data, const R
       if (observer.stop_requested()) throw RunInterrupted();
       OtecEnv env(data.train[tasks[j]], config.env);
       task_steps = 0;
+      if (fresh_per_task && j > 0) owner = fresh_agent();
+      PpoAgent& agent = *owner;
       if (regularizer != nullptr) regularizer->start_task({agent.network(), agent.parameters()});
       agent.train_task(env, config.experiment.timesteps_per_task, regularizer, [&](long done) {
         result.run_steps += done - task_steps;
