@@ -259,11 +259,11 @@ TEST_CASE("a method's state survives state() and restore(), and the method list 
 TEST_CASE("the behaviour-cloning term's gradient matches finite differences", "[cl][bc][gradient]") {
   const TinyNet t;
   // Samples: the state, then μ* and log σ* (as the memory keeps them), made up.
-  Eigen::MatrixXf samples(4 + 2 * kActionSize, t.states.cols());
+  const Eigen::Index targets = 2 * Eigen::Index{kActionSize};
+  Eigen::MatrixXf samples(4 + targets, t.states.cols());
   samples.topRows(4) = t.states;
   for (Eigen::Index i = 0; i < samples.cols(); ++i) {
-    for (Eigen::Index d = 0; d < 2 * kActionSize; ++d)
-      samples(4 + d, i) = 0.1F * static_cast<float>((i + d) % 5) - 0.2F;
+    for (Eigen::Index d = 0; d < targets; ++d) samples(4 + d, i) = 0.1F * static_cast<float>((i + d) % 5) - 0.2F;
   }
   MlpWorkspace<float> ws(t.net.actor().shape(), samples.cols());
   Eigen::MatrixXf d_mean(kActionSize, samples.cols());

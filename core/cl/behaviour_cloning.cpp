@@ -4,6 +4,12 @@
 #include "core/common/errors.hpp"
 
 namespace otec {
+namespace {
+
+// Per remembered sample, beside the state: μ* and log σ*.
+constexpr Eigen::Index kTargets = 2 * Eigen::Index{kActionSize};
+
+}  // namespace
 
 BehaviourCloning::BehaviourCloning(double lambda, const BcConfig& config, std::uint64_t seed, Eigen::Index batch_size)
     : lambda_(lambda), config_(config), batch_(batch_size), memory_(seed) {}
@@ -13,7 +19,7 @@ void BehaviourCloning::start_task(const TaskStart& task) {
     network_ = &task.network;
     observations_ = task.network.actor().shape().inputs();
     workspace_.emplace(task.network.actor().shape(), batch_);
-    minibatch_ = Eigen::MatrixXf::Zero(observations_ + 2 * kActionSize, batch_);
+    minibatch_ = Eigen::MatrixXf::Zero(observations_ + kTargets, batch_);
     d_mean_ = Eigen::MatrixXf::Zero(kActionSize, batch_);
   }
   memory_.start_task(tasks_done_);
@@ -23,7 +29,7 @@ double behaviour_cloning_loss(const ActorCritic<float>& network, const float* pa
                               const Eigen::Ref<const Eigen::MatrixXf>& samples, double lambda, MlpWorkspace<float>& ws,
                               Eigen::MatrixXf& d_mean, float* gradient) {
   const Eigen::Index n = samples.cols();
-  const Eigen::Index obs = samples.rows() - 2 * kActionSize;
+  const Eigen::Index obs = samples.rows() - kTargets;
   const auto states = samples.topRows(obs);
   const auto targets = samples.middleRows(obs, kActionSize);
   const auto target_log_std = samples.bottomRows(kActionSize);
@@ -63,7 +69,7 @@ void BehaviourCloning::end_task(const TaskEnd& task) {
   const Eigen::MatrixXf& states = task.final_rollout_states;
   observations_ = states.rows();
   MlpWorkspace<float> ws(task.network.actor().shape(), states.cols());
-  Eigen::MatrixXf samples(observations_ + 2 * kActionSize, states.cols());
+  Eigen::MatrixXf samples(observations_ + kTargets, states.cols());
   samples.topRows(observations_) = states;
   samples.middleRows(observations_, kActionSize) = task.network.actor().forward(task.parameters.data(), states, ws);
   samples.bottomRows(kActionSize).colwise() = task.parameters.segment(task.network.log_std_offset(), kActionSize);
@@ -83,7 +89,7 @@ void BehaviourCloning::restore(const std::vector<NamedVector>& state) {
   if (layout.size() != 2) throw InputError("checkpoint: bc_layout has the wrong size");
   observations_ = static_cast<Eigen::Index>(layout[0]);
   tasks_done_ = static_cast<int>(layout[1]);
-  memory_.restore(state, "bc_memory", observations_ + 2 * kActionSize);
+  memory_.restore(state, "bc_memory", observations_ + kTargets);
 }
 
 }  // namespace otec
