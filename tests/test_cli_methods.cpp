@@ -17,7 +17,7 @@ namespace {
 namespace fs = std::filesystem;
 const std::string kSmoke = std::string(OTEC_SOURCE_DIR) + "/configs/smoke.yaml";
 const std::string kAllMethods =
-    "ppo,ppo_ewc,ppo_online_ewc,ppo_l2,ppo_l2_init,ppo_mas,ppo_si,ppo_bc,ppo_agem,single_task";
+    "ppo,ppo_ewc,ppo_online_ewc,ppo_l2,ppo_l2_init,ppo_mas,ppo_si,ppo_bc,ppo_agem,single_task,multitask";
 
 // The `method,lambda` prefixes of runs.csv's rows.
 std::set<std::string> run_labels(const fs::path& out) {
@@ -82,8 +82,8 @@ TEST_CASE("ablate --method sweeps any regularized method and its λ = 0 rows are
 TEST_CASE("every method survives interrupt → --resume with identical bytes, and eval reads its checkpoints",
           "[cli][methods][resume]") {
   TempDir dir;
-  // All ten runs at once (one thread each), long enough to be stopped after their first task.
-  const std::string flags = " --methods " + kAllMethods + " --lambda 20 --seeds 3 --threads 10" +
+  // All eleven runs at once (one thread each), long enough to be stopped after their first task.
+  const std::string flags = " --methods " + kAllMethods + " --lambda 20 --seeds 3 --threads 11" +
                             " --set experiment.timesteps_per_task=12000 --set network.hidden=[32,32]";
   const auto whole = run_cli("-q train " + kSmoke + flags + " --out " + dir.file("whole"));
   INFO(whole.err);
@@ -116,7 +116,7 @@ TEST_CASE("every method survives interrupt → --resume with identical bytes, an
   }
   const auto ev_rows = lines(slurp(dir.path() / "ev/rewards.csv"));
   evaluated.insert(ev_rows.begin() + 1, ev_rows.end());
-  CHECK(final_rows.size() == 10 * 4);
+  CHECK(final_rows.size() == 11 * 4);
   CHECK(evaluated == final_rows);
 }
 
@@ -151,4 +151,31 @@ TEST_CASE("single_task's row for task k is a fresh one-task run on T_k", "[cli][
     CHECK(!ref_rewards.empty());
     CHECK(st_rewards == ref_rewards);
   }
+}
+
+TEST_CASE("multitask trains K·N steps in rollouts over every regime in turn", "[cli][methods][multitask]") {
+  TempDir dir;
+  // smoke: N = 64 steps per task, n_steps 32: 2 rollouts per task, 8 in all, T1 T2 T3 T4 T1 T2 T3 T4.
+  REQUIRE(run_cli("-q train " + kSmoke + " --methods multitask,ppo --seeds 2 --out " + dir.file("mt")).status == 0);
+  std::vector<std::string> steps;
+  for (const auto& row : lines(slurp(dir.path() / "mt/learning_curves.csv"))) {
+    // method,lambda,seed,training_task,step,eval_task,avg_reward: one row per evaluation on T1.
+    if (row.rfind("multitask,0,2,", 0) == 0 && row.find(",T1,", row.find(',', 14) + 1) != std::string::npos) {
+      steps.push_back(row.substr(14, row.find(',', row.find(',', 14) + 1) - 14));
+    }
+  }
+  CHECK(steps == std::vector<std::string>{"T1,32", "T1,64", "T2,96", "T2,128", "T3,160", "T3,192", "T4,224", "T4,256"});
+  CHECK(lines(slurp(dir.path() / "mt/rewards.csv")).size() == 1 + 2 * 4 * 4);
+  // Continuing one environment from rollout to rollout is what a sequential task does: with a
+  // single regime, multitask is PPO on it.
+  REQUIRE(
+      run_cli("-q train " + kSmoke + " --methods multitask,ppo --seeds 2 --tasks T3 --out " + dir.file("one")).status ==
+      0);
+  std::set<std::string> ppo, multitask;
+  for (const auto& row : lines(slurp(dir.path() / "one/learning_curves.csv"))) {
+    if (row.rfind("ppo,0,2,", 0) == 0) ppo.insert(row.substr(8));
+    if (row.rfind("multitask,0,2,", 0) == 0) multitask.insert(row.substr(14));
+  }
+  CHECK(ppo.size() == 2 * 4);
+  CHECK(multitask == ppo);
 }

@@ -18,6 +18,8 @@ const std::vector<MethodInfo>& known_methods() {
        false},
       {"single_task", "single-task", "", "reference: a fresh PPO agent (same seed) trained on each task alone", false,
        true},
+      {"multitask", "multitask", "", "reference: one PPO agent, K·N steps of rollouts over all regimes in turn", false,
+       false, true},
   };
   return methods;
 }

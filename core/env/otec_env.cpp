@@ -25,9 +25,11 @@ OtecEnv::OtecEnv(const RegimeSplit& split, const EnvConfig& config)
   if (split.length() < 1) throw RunError("regime " + split.regime + ": empty split");
 }
 
-const float* OtecEnv::reset() {
-  t_ = 0;
-  return split_.observations.col(0).data();
+const float* OtecEnv::reset() { return seek(0); }
+
+const float* OtecEnv::seek(Eigen::Index position) {
+  t_ = position;
+  return split_.observations.col(t_).data();
 }
 
 StepResult OtecEnv::step(const float* action) {

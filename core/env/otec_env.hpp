@@ -45,6 +45,8 @@ class OtecEnv {
   OtecEnv(const RegimeSplit& split, const EnvConfig& config);
   const float* reset();
   StepResult step(const float* action);
+  // Puts the episode at sample `position` (a resumed multitask run continues each regime there).
+  const float* seek(Eigen::Index position);
   Eigen::Index length() const { return split_.length(); }
   Eigen::Index position() const { return t_; }
 

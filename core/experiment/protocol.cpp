@@ -95,6 +95,25 @@ RunResult run_protocol(const Config& config, const ExperimentData& data, const R
   const long interval = config.experiment.eval_interval > 0 ? config.experiment.eval_interval : config.ppo.n_steps;
   std::size_t j = result.rewards.size();
   long task_steps = 0;
+  // The multitask reference: one environment per task, visited in turn, each continuing where
+  // it stood; "task" j is then the j-th K-th of its rollouts (as many as a sequential task has).
+  const bool round_robin = method_info(spec.method).round_robin;
+  const long n_steps = config.ppo.n_steps;
+  const long rollouts_per_task = (config.experiment.timesteps_per_task + n_steps - 1) / n_steps;
+  std::vector<OtecEnv> envs;
+  std::vector<PpoAgent::EnvCursor> cursors;
+  if (round_robin) {
+    const auto count = static_cast<long>(tasks.size());
+    const long done = static_cast<long>(j) * rollouts_per_task;  // rollouts before a resumed task
+    envs.reserve(tasks.size());
+    for (std::size_t k = 0; k < tasks.size(); ++k) {
+      envs.emplace_back(data.train[tasks[k]], config.env);
+      // An episode is one pass over the split: after m steps it stands at m mod length.
+      const long visits = done / count + (static_cast<long>(k) < done % count ? 1 : 0);
+      const Eigen::Index position = (visits * n_steps) % envs[k].length();
+      cursors.push_back({envs[k].seek(position), position == 0});
+    }
+  }
   try {
     for (; j < tasks.size(); ++j) {
       if (observer.stop_requested()) throw RunInterrupted();
@@ -103,7 +122,7 @@ RunResult run_protocol(const Config& config, const ExperimentData& data, const R
       if (fresh_per_task && j > 0) owner = fresh_agent();
       PpoAgent& agent = *owner;
       if (regularizer != nullptr) regularizer->start_task({agent.network(), agent.parameters()});
-      agent.train_task(env, config.experiment.timesteps_per_task, regularizer, [&](long done) {
+      const auto after_rollout = [&](long done) {
         result.run_steps += done - task_steps;
         task_steps = done;
         if (result.run_steps - result.last_eval >= interval) {
@@ -111,7 +130,20 @@ RunResult run_protocol(const Config& config, const ExperimentData& data, const R
           result.last_eval = result.run_steps;
         }
         if (observer.stop_requested()) throw RunInterrupted();
-      });
+      };
+      if (round_robin) {
+        for (long r = 0; r < rollouts_per_task; ++r) {
+          const auto k =
+              static_cast<std::size_t>((static_cast<long>(j) * rollouts_per_task + r) % static_cast<long>(envs.size()));
+          agent.set_cursor(cursors[k]);
+          agent.collect_rollout(envs[k]);
+          cursors[k] = agent.cursor();
+          agent.update(regularizer);
+          after_rollout((r + 1) * n_steps);
+        }
+      } else {
+        agent.train_task(env, config.experiment.timesteps_per_task, regularizer, after_rollout);
+      }
       // Algorithm 1, lines 16–17: the Fisher on the final rollout, then θ* ← θ.
       if (regularizer != nullptr) {
         regularizer->end_task(

@@ -54,6 +54,17 @@ class PpoAgent {
 
   // Resets the env (SB3 resets at every learn(): a task switch).
   void start_task(OtecEnv& env);
+  // Where the current environment's episode stands: what a rollout continues from. The
+  // multitask reference keeps one per environment and switches between them.
+  struct EnvCursor {
+    const float* observation = nullptr;
+    bool episode_start = true;
+  };
+  EnvCursor cursor() const { return {last_obs_, last_episode_start_}; }
+  void set_cursor(const EnvCursor& cursor) {
+    last_obs_ = cursor.observation;
+    last_episode_start_ = cursor.episode_start;
+  }
   void collect_rollout(OtecEnv& env);
   UpdateStats update(Regularizer* regularizer);
 
