@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <memory>
+#include <optional>
 
 #include "core/cl/methods.hpp"
 #include "core/common/errors.hpp"
@@ -75,6 +77,51 @@ double normalized_score(double reward, double oracle, double random) {
   return span != 0.0 ? (reward - random) / span : 0.0;
 }
 
+namespace {
+
+// The multitask reference's environments: one per task, visited in turn (T1, T2, …, TK, T1, …),
+// each episode continuing where it stood; its task j is the j-th K-th of its rollouts, as many
+// as a sequential task has.
+class RoundRobin {
+ public:
+  // `tasks_done`: tasks already trained (a resumed run), whose rollouts are skipped.
+  RoundRobin(const Config& config, const ExperimentData& data, const std::vector<std::size_t>& tasks,
+             std::size_t tasks_done)
+      : n_steps_(config.ppo.n_steps),
+        rollouts_per_task_((config.experiment.timesteps_per_task + n_steps_ - 1) / n_steps_) {
+    const auto count = static_cast<long>(tasks.size());
+    const long done = static_cast<long>(tasks_done) * rollouts_per_task_;
+    envs_.reserve(tasks.size());
+    for (std::size_t k = 0; k < tasks.size(); ++k) {
+      envs_.emplace_back(data.train[tasks[k]], config.env);
+      // An episode is one pass over the split: after m steps it stands at m mod length.
+      const long visits = done / count + (static_cast<long>(k) < done % count ? 1 : 0);
+      const Eigen::Index position = (visits * n_steps_) % envs_[k].length();
+      cursors_.push_back({envs_[k].seek(position), position == 0});
+    }
+  }
+
+  void train_task(PpoAgent& agent, std::size_t task, Regularizer* regularizer,
+                  const std::function<void(long)>& after_rollout) {
+    for (long r = 0; r < rollouts_per_task_; ++r) {
+      const auto k = static_cast<std::size_t>((static_cast<long>(task) * rollouts_per_task_ + r) %
+                                              static_cast<long>(envs_.size()));
+      agent.set_cursor(cursors_[k]);
+      agent.collect_rollout(envs_[k]);
+      cursors_[k] = agent.cursor();
+      agent.update(regularizer);
+      after_rollout((r + 1) * n_steps_);
+    }
+  }
+
+ private:
+  long n_steps_, rollouts_per_task_;
+  std::vector<OtecEnv> envs_;
+  std::vector<PpoAgent::EnvCursor> cursors_;
+};
+
+}  // namespace
+
 RunResult run_protocol(const Config& config, const ExperimentData& data, const RunSpec& spec,
                        const std::vector<std::size_t>& tasks, Regularizer* regularizer, const RunObserver& observer,
                        const ResumePoint* resume) {
@@ -95,29 +142,11 @@ RunResult run_protocol(const Config& config, const ExperimentData& data, const R
   const long interval = config.experiment.eval_interval > 0 ? config.experiment.eval_interval : config.ppo.n_steps;
   std::size_t j = result.rewards.size();
   long task_steps = 0;
-  // The multitask reference: one environment per task, visited in turn, each continuing where
-  // it stood; "task" j is then the j-th K-th of its rollouts (as many as a sequential task has).
-  const bool round_robin = method_info(spec.method).round_robin;
-  const long n_steps = config.ppo.n_steps;
-  const long rollouts_per_task = (config.experiment.timesteps_per_task + n_steps - 1) / n_steps;
-  std::vector<OtecEnv> envs;
-  std::vector<PpoAgent::EnvCursor> cursors;
-  if (round_robin) {
-    const auto count = static_cast<long>(tasks.size());
-    const long done = static_cast<long>(j) * rollouts_per_task;  // rollouts before a resumed task
-    envs.reserve(tasks.size());
-    for (std::size_t k = 0; k < tasks.size(); ++k) {
-      envs.emplace_back(data.train[tasks[k]], config.env);
-      // An episode is one pass over the split: after m steps it stands at m mod length.
-      const long visits = done / count + (static_cast<long>(k) < done % count ? 1 : 0);
-      const Eigen::Index position = (visits * n_steps) % envs[k].length();
-      cursors.push_back({envs[k].seek(position), position == 0});
-    }
-  }
+  std::optional<RoundRobin> multitask;
+  if (method_info(spec.method).round_robin) multitask.emplace(config, data, tasks, j);
   try {
     for (; j < tasks.size(); ++j) {
       if (observer.stop_requested()) throw RunInterrupted();
-      OtecEnv env(data.train[tasks[j]], config.env);
       task_steps = 0;
       if (fresh_per_task && j > 0) owner = fresh_agent();
       PpoAgent& agent = *owner;
@@ -131,17 +160,10 @@ RunResult run_protocol(const Config& config, const ExperimentData& data, const R
         }
         if (observer.stop_requested()) throw RunInterrupted();
       };
-      if (round_robin) {
-        for (long r = 0; r < rollouts_per_task; ++r) {
-          const auto k =
-              static_cast<std::size_t>((static_cast<long>(j) * rollouts_per_task + r) % static_cast<long>(envs.size()));
-          agent.set_cursor(cursors[k]);
-          agent.collect_rollout(envs[k]);
-          cursors[k] = agent.cursor();
-          agent.update(regularizer);
-          after_rollout((r + 1) * n_steps);
-        }
+      if (multitask) {
+        multitask->train_task(agent, j, regularizer, after_rollout);
       } else {
+        OtecEnv env(data.train[tasks[j]], config.env);
         agent.train_task(env, config.experiment.timesteps_per_task, regularizer, after_rollout);
       }
       // Algorithm 1, lines 16–17: the Fisher on the final rollout, then θ* ← θ.
