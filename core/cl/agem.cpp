@@ -1,6 +1,5 @@
 #include "core/cl/agem.hpp"
 
-#include "core/cl/quadratic_penalty.hpp"
 #include "core/common/errors.hpp"
 
 namespace otec {
@@ -29,7 +28,7 @@ void Agem::start_task(const TaskStart& task) {
     log_probs_ = Eigen::VectorXf::Zero(batch_);
     advantages_ = Eigen::VectorXf::Zero(batch_);
   }
-  memory_.start_task(tasks_done_);
+  memory_.start_task();
 }
 
 void Agem::add_gradient(const Eigen::Ref<const Eigen::VectorXf>& parameters, Eigen::Ref<Eigen::VectorXf> gradient) {
@@ -48,26 +47,13 @@ void Agem::add_gradient(const Eigen::Ref<const Eigen::VectorXf>& parameters, Eig
 void Agem::end_task(const TaskEnd& task) {
   if (task.final_rollout == nullptr) throw RunError("A-GEM needs the task's final rollout");
   const RolloutBuffer& r = *task.final_rollout;
-  observations_ = r.observations.rows();
-  Eigen::MatrixXf samples(observations_ + kActionSize + 2, r.size());
+  Eigen::MatrixXf samples(r.observations.rows() + kActionSize + 2, r.size());
   samples << r.observations, r.actions, r.log_probs.transpose(), r.advantages.transpose();
   memory_.append(samples, config_.memory_per_task);
-  ++tasks_done_;
 }
 
-std::vector<NamedVector> Agem::state() const {
-  if (memory_.empty()) return {};
-  const Eigen::Vector2f layout(static_cast<float>(observations_), static_cast<float>(tasks_done_));
-  return {memory_.state("agem_memory"), {"agem_layout", layout}};
-}
+std::vector<NamedVector> Agem::state() const { return memory_.state("agem"); }
 
-void Agem::restore(const std::vector<NamedVector>& state) {
-  if (state.empty()) return;
-  const Eigen::VectorXf& layout = state_vector(state, "agem_layout");
-  if (layout.size() != 2) throw InputError("checkpoint: agem_layout has the wrong size");
-  observations_ = static_cast<Eigen::Index>(layout[0]);
-  tasks_done_ = static_cast<int>(layout[1]);
-  memory_.restore(state, "agem_memory", observations_ + kActionSize + 2);
-}
+void Agem::restore(const std::vector<NamedVector>& state) { memory_.restore(state, "agem"); }
 
 }  // namespace otec

@@ -33,8 +33,8 @@ class Agem final : public Regularizer {
 
   // The reference gradient of the last minibatch (for tests).
   const Eigen::VectorXf& reference_gradient() const { return reference_; }
-  // Per transition: the state, the action, log π_old and the advantage. Checkpoints keep it
-  // as agem_memory and agem_layout = [observation size, tasks remembered].
+  // Per transition: the state, the action, log π_old and the advantage; checkpoints keep it as
+  // agem_memory and agem_layout.
   const ReplayMemory& memory() const { return memory_; }
 
  private:
@@ -43,7 +43,6 @@ class Agem final : public Regularizer {
   Eigen::Index batch_;
   ReplayMemory memory_;
   Eigen::Index observations_ = 0;
-  int tasks_done_ = 0;
   std::optional<PpoLoss<float>> loss_;
   Eigen::MatrixXf minibatch_;
   Eigen::VectorXf log_probs_, advantages_;  // the minibatch's, contiguous for PpoLoss

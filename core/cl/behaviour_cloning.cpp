@@ -1,8 +1,5 @@
 #include "core/cl/behaviour_cloning.hpp"
 
-#include "core/cl/quadratic_penalty.hpp"
-#include "core/common/errors.hpp"
-
 namespace otec {
 namespace {
 
@@ -17,12 +14,11 @@ BehaviourCloning::BehaviourCloning(double lambda, const BcConfig& config, std::u
 void BehaviourCloning::start_task(const TaskStart& task) {
   if (network_ == nullptr) {
     network_ = &task.network;
-    observations_ = task.network.actor().shape().inputs();
     workspace_.emplace(task.network.actor().shape(), batch_);
-    minibatch_ = Eigen::MatrixXf::Zero(observations_ + kTargets, batch_);
+    minibatch_ = Eigen::MatrixXf::Zero(task.network.actor().shape().inputs() + kTargets, batch_);
     d_mean_ = Eigen::MatrixXf::Zero(kActionSize, batch_);
   }
-  memory_.start_task(tasks_done_);
+  memory_.start_task();
 }
 
 double behaviour_cloning_loss(const ActorCritic<float>& network, const float* parameters,
@@ -67,29 +63,17 @@ void BehaviourCloning::add_gradient(const Eigen::Ref<const Eigen::VectorXf>& par
 
 void BehaviourCloning::end_task(const TaskEnd& task) {
   const Eigen::MatrixXf& states = task.final_rollout_states;
-  observations_ = states.rows();
+  const Eigen::Index observations = states.rows();
   MlpWorkspace<float> ws(task.network.actor().shape(), states.cols());
-  Eigen::MatrixXf samples(observations_ + kTargets, states.cols());
-  samples.topRows(observations_) = states;
-  samples.middleRows(observations_, kActionSize) = task.network.actor().forward(task.parameters.data(), states, ws);
+  Eigen::MatrixXf samples(observations + kTargets, states.cols());
+  samples.topRows(observations) = states;
+  samples.middleRows(observations, kActionSize) = task.network.actor().forward(task.parameters.data(), states, ws);
   samples.bottomRows(kActionSize).colwise() = task.parameters.segment(task.network.log_std_offset(), kActionSize);
   memory_.append(samples, config_.memory_per_task);
-  ++tasks_done_;
 }
 
-std::vector<NamedVector> BehaviourCloning::state() const {
-  if (memory_.empty()) return {};
-  const Eigen::Vector2f layout(static_cast<float>(observations_), static_cast<float>(tasks_done_));
-  return {memory_.state("bc_memory"), {"bc_layout", layout}};
-}
+std::vector<NamedVector> BehaviourCloning::state() const { return memory_.state("bc"); }
 
-void BehaviourCloning::restore(const std::vector<NamedVector>& state) {
-  if (state.empty()) return;
-  const Eigen::VectorXf& layout = state_vector(state, "bc_layout");
-  if (layout.size() != 2) throw InputError("checkpoint: bc_layout has the wrong size");
-  observations_ = static_cast<Eigen::Index>(layout[0]);
-  tasks_done_ = static_cast<int>(layout[1]);
-  memory_.restore(state, "bc_memory", observations_ + kTargets);
-}
+void BehaviourCloning::restore(const std::vector<NamedVector>& state) { memory_.restore(state, "bc"); }
 
 }  // namespace otec

@@ -33,8 +33,8 @@ class BehaviourCloning final : public Regularizer {
   std::vector<NamedVector> state() const override;
   void restore(const std::vector<NamedVector>& state) override;
 
-  // The memory: per sample the state, then μ* and log σ* (observations + 2·actions rows).
-  // Checkpoints keep it as bc_memory and bc_layout = [observation size, tasks remembered].
+  // The memory: per sample the state, then μ* and log σ* (observations + 2·actions rows);
+  // checkpoints keep it as bc_memory and bc_layout.
   const ReplayMemory& memory() const { return memory_; }
 
  private:
@@ -43,8 +43,6 @@ class BehaviourCloning final : public Regularizer {
   Eigen::Index batch_;
   const ActorCritic<float>* network_ = nullptr;
   ReplayMemory memory_;
-  Eigen::Index observations_ = 0;
-  int tasks_done_ = 0;
   std::optional<MlpWorkspace<float>> workspace_;
   Eigen::MatrixXf minibatch_, d_mean_;
 };

@@ -14,23 +14,31 @@ void ReplayMemory::append(const Eigen::Ref<const Eigen::MatrixXf>& columns, Eige
   Eigen::MatrixXf grown(columns.rows(), data_.cols() + take);
   grown << data_, columns.rightCols(take);
   data_ = std::move(grown);
+  ++tasks_;
 }
 
-void ReplayMemory::start_task(int task) { rng_ = Rng(seed_, kMemoryStream + static_cast<std::uint64_t>(task)); }
+void ReplayMemory::start_task() { rng_ = Rng(seed_, kMemoryStream + static_cast<std::uint64_t>(tasks_)); }
 
 void ReplayMemory::draw(Eigen::Index batch, Eigen::MatrixXf& out) {
   const auto n = static_cast<std::uint64_t>(data_.cols());
   for (Eigen::Index b = 0; b < batch; ++b) out.col(b) = data_.col(static_cast<Eigen::Index>(rng_.below(n)));
 }
 
-NamedVector ReplayMemory::state(const std::string& name) const {
-  return {name, Eigen::Map<const Eigen::VectorXf>(data_.data(), data_.size())};
+std::vector<NamedVector> ReplayMemory::state(const std::string& name) const {
+  if (empty()) return {};
+  const Eigen::Vector2f layout(static_cast<float>(data_.rows()), static_cast<float>(tasks_));
+  return {{name + "_memory", Eigen::Map<const Eigen::VectorXf>(data_.data(), data_.size())},
+          {name + "_layout", layout}};
 }
 
-void ReplayMemory::restore(const std::vector<NamedVector>& state, const std::string& name, Eigen::Index rows) {
-  const Eigen::VectorXf& flat = state_vector(state, name);
+void ReplayMemory::restore(const std::vector<NamedVector>& state, const std::string& name) {
+  if (state.empty()) return;
+  const Eigen::VectorXf& layout = state_vector(state, name + "_layout");
+  const Eigen::VectorXf& flat = state_vector(state, name + "_memory");
+  const auto rows = layout.size() == 2 ? static_cast<Eigen::Index>(layout[0]) : 0;
   if (rows <= 0 || flat.size() % rows != 0) throw InputError("checkpoint: memory '" + name + "' has the wrong size");
   data_ = Eigen::Map<const Eigen::MatrixXf>(flat.data(), rows, flat.size() / rows);
+  tasks_ = static_cast<int>(layout[1]);
 }
 
 }  // namespace otec

@@ -15,11 +15,12 @@ class ReplayMemory {
  public:
   explicit ReplayMemory(std::uint64_t seed) : seed_(seed) {}
 
-  // Appends the last `count` columns of `columns` (all of them when there are fewer); the
-  // first append fixes the number of rows.
+  // Appends a task's samples: the last `count` columns of `columns` (all of them when there are
+  // fewer); the first task fixes the number of rows.
   void append(const Eigen::Ref<const Eigen::MatrixXf>& columns, Eigen::Index count);
-  // Restarts the minibatch stream for task `task` (0-based position in training order).
-  void start_task(int task);
+  // Restarts the minibatch stream for the next task (the stream of its position in training
+  // order, which is the number of tasks remembered).
+  void start_task();
   // Fills the first `batch` columns of `out` with randomly drawn samples.
   void draw(Eigen::Index batch, Eigen::MatrixXf& out);
 
@@ -27,13 +28,17 @@ class ReplayMemory {
   Eigen::Index size() const { return data_.cols(); }
   bool empty() const { return data_.cols() == 0; }
 
-  // The samples as one flat vector (column-major) under `name`, and back (`rows` per sample).
-  NamedVector state(const std::string& name) const;
-  void restore(const std::vector<NamedVector>& state, const std::string& name, Eigen::Index rows);
+  int tasks() const { return tasks_; }
+
+  // For checkpoints: <name>_memory, the samples as one flat vector (column-major), and
+  // <name>_layout = [rows, tasks]; none while empty.
+  std::vector<NamedVector> state(const std::string& name) const;
+  void restore(const std::vector<NamedVector>& state, const std::string& name);
 
  private:
   std::uint64_t seed_;
   Eigen::MatrixXf data_;
+  int tasks_ = 0;
   Rng rng_{0};
 };
 
