@@ -270,20 +270,29 @@ TEST_CASE("the behaviour-cloning term's gradient matches finite differences", "[
   Eigen::VectorXf gradient = Eigen::VectorXf::Zero(t.params.size());
   const double lambda = 3.0;
   behaviour_cloning_loss(t.net, t.params.data(), samples, lambda, ws, d_mean, gradient.data());
-  // Central differences at h and h/2, Richardson-extrapolated (error O(h⁴)): float forward
-  // passes leave too little precision for a small h.
-  auto central = [&](Eigen::Index i, float h) {
-    Eigen::VectorXf plus = t.params, minus = t.params;
-    plus[i] += h;
-    minus[i] -= h;
-    return (behaviour_cloning_loss(t.net, plus.data(), samples, lambda, ws, d_mean, nullptr) -
-            behaviour_cloning_loss(t.net, minus.data(), samples, lambda, ws, d_mean, nullptr)) /
-           (2.0 * static_cast<double>(h));
+  // The same loss in double precision (the double network of the same shape), differenced
+  // centrally: float forward passes leave too little precision for finite differences.
+  const ActorCritic<double> net64(4, NetworkConfig{{5, 4}, "tanh", -0.3});
+  const Eigen::MatrixXd samples64 = samples.cast<double>();
+  MlpWorkspace<double> ws64(net64.actor().shape(), samples.cols());
+  auto loss64 = [&](const Eigen::VectorXd& p) {
+    const Eigen::MatrixXd mean = net64.actor().forward(p.data(), samples64.topRows(4), ws64);
+    const Eigen::VectorXd log_std = p.segment(net64.log_std_offset(), kActionSize);
+    return lambda *
+           ((mean - samples64.middleRows(4, kActionSize)).squaredNorm() +
+            (samples64.bottomRows(kActionSize).colwise() - log_std).squaredNorm()) /
+           static_cast<double>(samples.cols());
   };
+  const Eigen::VectorXd params64 = t.params.cast<double>();
+  CHECK(loss64(params64) ==
+        Approx(behaviour_cloning_loss(t.net, t.params.data(), samples, lambda, ws, d_mean, nullptr)).epsilon(1e-5));
   for (Eigen::Index i = 0; i < t.net.policy_count(); i += 3) {
-    const double numeric = (4.0 * central(i, 1e-2F) - central(i, 2e-2F)) / 3.0;
+    Eigen::VectorXd plus = params64, minus = params64;
+    plus[i] += 1e-6;
+    minus[i] -= 1e-6;
+    const double numeric = (loss64(plus) - loss64(minus)) / 2e-6;
     INFO("parameter " << i);
-    CHECK(gradient[i] == Approx(numeric).epsilon(2e-3).margin(1e-5));
+    CHECK(gradient[i] == Approx(numeric).epsilon(1e-3).margin(1e-6));
   }
   CHECK(gradient.tail(t.params.size() - t.net.policy_count()).isZero());  // the critic is not involved
 }
