@@ -7,6 +7,7 @@
 #include "app/command.hpp"
 #include "app/output_directory.hpp"
 #include "core/common/errors.hpp"
+#include "core/experiment/continual_metrics.hpp"
 #include "core/experiment/merge.hpp"
 #include "core/experiment/results_csv.hpp"
 
@@ -34,6 +35,7 @@ int run_merge(const MergeOptions& options) {
   const ResultSet& r = merged.results;
   write_result_files(options.out, r.config_yaml, r.regimes_text, r.runs, r.reference, r.config.experiment.sp_alpha);
   copy_checkpoints(merged, options.out);
+  if (const std::string note = missing_reference_note(complete_runs(r.runs)); !note.empty()) spdlog::info("{}", note);
   std::cout << "Merged " << r.runs.size() << " runs from " << options.shards.size() << " shard director"
             << (options.shards.size() == 1 ? "y" : "ies") << " into " << options.out << "\n\n"
             << final_reward_table(r.runs, r.reference);

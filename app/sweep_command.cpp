@@ -14,6 +14,7 @@
 #include "app/output_directory.hpp"
 #include "core/common/errors.hpp"
 #include "core/experiment/checkpoint.hpp"
+#include "core/experiment/continual_metrics.hpp"
 #include "core/experiment/regime_report.hpp"
 #include "core/experiment/results_csv.hpp"
 #include "core/experiment/results_io.hpp"
@@ -244,6 +245,9 @@ SweepOutcome run_sweep_command(const SweepOptions& options, const std::string& d
   outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   write_result_files(out, config_yaml, regimes_csv(data), outcome.runs, data, config.experiment.sp_alpha);
   staging.commit();
+  if (const std::string note = missing_reference_note(complete_runs(outcome.runs)); !note.empty()) {
+    spdlog::info("{}", note);
+  }
   outcome.exit_status = report_run_statuses(outcome.runs, options, out, watcher);
   return outcome;
 }

@@ -27,8 +27,8 @@ void expect_input_error(const CliResult& r, const std::string& needle);
 
 // The result files train/ablate/merge write (DESIGN §7) and runs.csv, the run statuses.
 inline constexpr const char* kResultFiles[] = {
-    "config.resolved.yaml",     "regimes.csv",         "rewards.csv", "forgetting.csv",
-    "stability_plasticity.csv", "learning_curves.csv", "summary.csv", "runs.csv"};
+    "config.resolved.yaml", "regimes.csv", "rewards.csv", "forgetting.csv",        "stability_plasticity.csv",
+    "learning_curves.csv",  "summary.csv", "runs.csv",    "continual_metrics.csv", "task_metrics.csv"};
 
 // A whole file as bytes ("" if it cannot be read), and text split into lines.
 std::string slurp(const std::filesystem::path& path);

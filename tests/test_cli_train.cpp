@@ -51,9 +51,27 @@ TEST_CASE("train writes every file of DESIGN §7 with full matrices, the same by
   CHECK(curves.front() == "method,lambda,seed,training_task,step,eval_task,avg_reward");
   CHECK(curves.size() == 1 + 6 * 4 * 2 * 4);  // 2 rollouts of 32 steps per task, 4 regimes each
   const auto summary = lines(slurp(dir.path() / "one/summary.csv"));
-  CHECK(summary.front() == "method,lambda,metric,trained_through,task,mean,std,n");
-  // Per method × λ: 16 avg_reward + 16 normalized + 3 forgetting + 5 scalars.
-  CHECK(summary.size() == 1 + 3 * (16 + 16 + 3 + 5));
+  CHECK(summary.front() == "method,lambda,metric,trained_through,task,mean,std,n,ci_low,ci_high");
+  // Per method × λ: 16 avg_reward + 16 normalized + 3 forgetting + 5 scalars, and Continual World's
+  // metrics: 3 normalized forgetting + A, mean normalized forgetting and backward transfer (no
+  // single_task runs, hence no forward transfer).
+  CHECK(summary.size() == 1 + 3 * (16 + 16 + 3 + 5 + 3 + 3));
+  for (std::size_t i = 1; i < summary.size(); ++i) {
+    INFO(summary[i]);
+    std::vector<std::string> cells;
+    std::stringstream row(summary[i]);
+    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+    REQUIRE(cells.size() == 10);
+    // The interval brackets the mean.
+    CHECK(std::stod(cells[8]) <= std::stod(cells[5]) + 1e-12);
+    CHECK(std::stod(cells[5]) <= std::stod(cells[9]) + 1e-12);
+  }
+  const auto continual = lines(slurp(dir.path() / "one/continual_metrics.csv"));
+  CHECK(continual.front() ==
+        "method,lambda,seed,A,mean_forgetting_normalized,backward_transfer,mean_forward_transfer,mean_auc_diff,"
+        "reference");
+  CHECK(continual.size() == 1 + 6);
+  CHECK(continual[1].substr(continual[1].size() - 10) == ",,,missing");
   CHECK(slurp(dir.path() / "one/config.resolved.yaml").find("lambda: [0, 50]") != std::string::npos);
 
   // λ = 0 is PPO bit for bit: the same rows but for the method name.

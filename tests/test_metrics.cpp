@@ -57,3 +57,49 @@ TEST_CASE("Student t and Welch's test p-values", "[metrics][stats]") {
   CHECK(std::isnan(welch_t_test_p({1}, {2, 3})));
   CHECK(std::isnan(welch_t_test_p({1, 1}, {1, 1})));
 }
+
+TEST_CASE("quantiles interpolate between order statistics as numpy's default does", "[metrics][bootstrap]") {
+  const std::vector<double> sorted = {1, 2, 3, 4};
+  CHECK(sorted_quantile(sorted, 0.0) == 1.0);
+  CHECK(sorted_quantile(sorted, 0.5) == Approx(2.5));
+  CHECK(sorted_quantile(sorted, 0.05) == Approx(1.15));
+  CHECK(sorted_quantile(sorted, 1.0) == 4.0);
+  CHECK(std::isnan(sorted_quantile({}, 0.5)));
+}
+
+TEST_CASE("the percentile bootstrap of the mean on hand-made seeds", "[metrics][bootstrap]") {
+  SECTION("equal values: the interval is the value") {
+    const Interval ci = bootstrap_interval({0.3, 0.3, 0.3});
+    CHECK(ci.low == 0.3);
+    CHECK(ci.high == 0.3);
+  }
+  SECTION("a single seed: its value") {
+    const Interval ci = bootstrap_interval({-1.5});
+    CHECK(ci.low == -1.5);
+    CHECK(ci.high == -1.5);
+  }
+  SECTION("no values: NaN bounds") { CHECK(std::isnan(bootstrap_interval({}).low)); }
+  SECTION("one 1 among five 0s: the resampled count of ones is Binomial(5, 0.2)") {
+    // P(mean = 0) = 0.33 > 5 %, P(mean ≤ 0.4) = 0.942 < 95 % < P(mean ≤ 0.6) = 0.993.
+    const Interval ci = bootstrap_interval({0, 0, 1, 0, 0});
+    CHECK(ci.low == 0.0);
+    CHECK(ci.high == Approx(0.6));
+  }
+  SECTION("many seeds: mean ± 1.645 standard errors of the plug-in distribution") {
+    std::vector<double> values;
+    for (int i = 0; i < 100; ++i) values.push_back(static_cast<double>(i) / 99.0);
+    const Summary s = summarize(values);
+    const double n = static_cast<double>(values.size());
+    const double se = s.std * std::sqrt((n - 1.0) / n) / std::sqrt(n);
+    const Interval ci = bootstrap_interval(values);
+    CHECK(ci.high - ci.low == Approx(2.0 * 1.6449 * se).epsilon(0.08));
+    CHECK((ci.low + ci.high) / 2.0 == Approx(s.mean).margin(0.2 * se));
+    // Another level and the fixed seed.
+    const Interval wide = bootstrap_interval(values, 0.99);
+    CHECK(wide.high - wide.low == Approx(2.0 * 2.5758 * se).epsilon(0.08));
+    const Interval again = bootstrap_interval(values);
+    CHECK(again.low == ci.low);
+    CHECK(again.high == ci.high);
+    CHECK(bootstrap_interval(values, 0.9, 4000, 7).low != ci.low);
+  }
+}

@@ -1,5 +1,7 @@
 #include "core/common/csv.hpp"
 
+#include <cmath>
+
 #include "core/common/format.hpp"
 
 namespace otec {
@@ -19,6 +21,14 @@ CsvRow& CsvRow::add(double value) {
   separate();
   text_.append(format_double(value));
   return *this;
+}
+
+CsvRow& CsvRow::add_or_blank(double value) {
+  if (std::isnan(value)) {
+    separate();
+    return *this;
+  }
+  return add(value);
 }
 
 CsvRow& CsvRow::add(int value) {

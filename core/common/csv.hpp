@@ -10,6 +10,8 @@ class CsvRow {
   CsvRow& add(const std::string& text);  // quoted when needed
   CsvRow& add(const char* text) { return add(std::string(text)); }
   CsvRow& add(double value);  // shortest round-trip form
+  // The number, or an empty field (NaN to pandas) when it is NaN: a figure not defined.
+  CsvRow& add_or_blank(double value);
   CsvRow& add(int value);
   CsvRow& add(std::size_t value);
   const std::string& text() const { return text_; }

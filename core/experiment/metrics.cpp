@@ -1,7 +1,10 @@
 #include "core/experiment/metrics.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+
+#include "core/common/rng.hpp"
 
 namespace otec {
 
@@ -36,6 +39,29 @@ Summary summarize(const std::vector<double>& values) {
     s.std = std::sqrt(squares / static_cast<double>(s.n - 1));
   }
   return s;
+}
+
+double sorted_quantile(const std::vector<double>& sorted, double q) {
+  if (sorted.empty()) return std::numeric_limits<double>::quiet_NaN();
+  const double h = q * static_cast<double>(sorted.size() - 1);
+  const auto below = static_cast<std::size_t>(std::floor(h));
+  if (below + 1 >= sorted.size()) return sorted.back();
+  return sorted[below] + (h - static_cast<double>(below)) * (sorted[below + 1] - sorted[below]);
+}
+
+Interval bootstrap_interval(const std::vector<double>& values, double level, int resamples, std::uint64_t seed) {
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  if (values.empty() || resamples < 1) return {nan, nan};
+  Rng rng(seed);
+  const std::size_t n = values.size();
+  std::vector<double> means(static_cast<std::size_t>(resamples));
+  for (double& mean : means) {
+    double sum = 0.0;
+    for (std::size_t i = 0; i < n; ++i) sum += values[rng.below(n)];
+    mean = sum / static_cast<double>(n);
+  }
+  std::sort(means.begin(), means.end());
+  return {sorted_quantile(means, (1.0 - level) / 2.0), sorted_quantile(means, (1.0 + level) / 2.0)};
 }
 
 namespace {

@@ -1,6 +1,7 @@
 #pragma once
 // Continual-learning metrics of one run's evaluation matrix R[j][k] (paper §3.9, §4.5–4.6)
 // and mean ± std over seeds.
+#include <cstdint>
 #include <vector>
 
 namespace otec {
@@ -24,6 +25,23 @@ struct Summary {
   std::size_t n = 0;
 };
 Summary summarize(const std::vector<double>& values);
+
+// A percentile-bootstrap interval of the mean over seeds (DESIGN §8): `resamples` resamples
+// of the values with replacement, drawn from a fixed seed so the same values always give the
+// same interval, and the (1 − level)/2 and (1 + level)/2 quantiles of their means (linear
+// interpolation between order statistics, numpy's default). NaN bounds for no values.
+struct Interval {
+  double low = 0.0;
+  double high = 0.0;
+};
+inline constexpr double kBootstrapLevel = 0.90;
+inline constexpr int kBootstrapResamples = 4000;
+inline constexpr std::uint64_t kBootstrapSeed = 20170101;
+Interval bootstrap_interval(const std::vector<double>& values, double level = kBootstrapLevel,
+                            int resamples = kBootstrapResamples, std::uint64_t seed = kBootstrapSeed);
+
+// q-quantile (0 ≤ q ≤ 1) of sorted values by linear interpolation between order statistics.
+double sorted_quantile(const std::vector<double>& sorted, double q);
 
 // Two-sided p-value of Student's t distribution with `dof` (real) degrees of freedom.
 double student_t_two_sided_p(double t, double dof);

@@ -1,5 +1,6 @@
 #include "core/experiment/results_csv.hpp"
 
+#include <cmath>
 #include <map>
 
 #include "core/cl/methods.hpp"
@@ -7,6 +8,7 @@
 #include "core/common/format.hpp"
 #include "core/common/text_table.hpp"
 #include "core/experiment/checkpoint.hpp"
+#include "core/experiment/continual_metrics.hpp"
 #include "core/experiment/metrics.hpp"
 
 namespace otec {
@@ -112,13 +114,65 @@ std::string learning_curves_csv(const std::vector<RunResult>& runs, const Experi
   return csv.text();
 }
 
+std::string continual_metrics_csv(const std::vector<RunResult>& runs, const ExperimentData& data) {
+  CsvTable csv({"method", "lambda", "seed", "A", "mean_forgetting_normalized", "backward_transfer",
+                "mean_forward_transfer", "mean_auc_diff", "reference"});
+  for (const auto& run : runs) {
+    const ContinualMetrics m = continual_metrics(run, single_task_reference(runs, run.spec.seed), data);
+    csv.add(run_columns(run.spec)
+                .add(m.average_performance)
+                .add_or_blank(m.mean_forgetting_normalized)
+                .add_or_blank(m.backward_transfer)
+                .add_or_blank(m.mean_forward_transfer)
+                .add_or_blank(m.mean_auc_diff)
+                .add(m.reference));
+  }
+  return csv.text();
+}
+
+std::string task_metrics_csv(const std::vector<RunResult>& runs, const ExperimentData& data) {
+  CsvTable csv({"method", "lambda", "seed", "task", "forgetting_normalized", "auc", "auc_clipped", "auc_single_task",
+                "auc_single_task_clipped", "auc_diff", "forward_transfer"});
+  for (const auto& run : runs) {
+    const ContinualMetrics m = continual_metrics(run, single_task_reference(runs, run.spec.seed), data);
+    for (std::size_t j = 0; j < m.tasks.size(); ++j) {
+      const TaskTransfer& t = m.tasks[j];
+      csv.add(run_columns(run.spec)
+                  .add(data.regimes[run.tasks[j]].config.name)
+                  .add_or_blank(t.forgetting_normalized)
+                  .add_or_blank(t.auc)
+                  .add_or_blank(t.auc_clipped)
+                  .add_or_blank(t.auc_reference)
+                  .add_or_blank(t.auc_reference_clipped)
+                  .add_or_blank(t.auc_diff)
+                  .add_or_blank(t.forward_transfer));
+    }
+  }
+  return csv.text();
+}
+
 std::string summary_csv(const std::vector<RunResult>& runs, const ExperimentData& data, double sp_alpha) {
-  CsvTable csv({"method", "lambda", "metric", "trained_through", "task", "mean", "std", "n"});
+  CsvTable csv({"method", "lambda", "metric", "trained_through", "task", "mean", "std", "n", "ci_low", "ci_high"});
   auto add = [&csv](const RunSpec& spec, const std::string& metric, const std::string& through, const std::string& task,
-                    const std::vector<double>& values) {
+                    const std::vector<double>& all) {
+    std::vector<double> values;
+    for (double v : all) {
+      if (!std::isnan(v)) values.push_back(v);
+    }
+    if (values.empty()) return;
     const Summary s = summarize(values);
-    csv.add(
-        CsvRow().add(spec.method).add(spec.lambda).add(metric).add(through).add(task).add(s.mean).add(s.std).add(s.n));
+    const Interval ci = bootstrap_interval(values);
+    csv.add(CsvRow()
+                .add(spec.method)
+                .add(spec.lambda)
+                .add(metric)
+                .add(through)
+                .add(task)
+                .add(s.mean)
+                .add(s.std)
+                .add(s.n)
+                .add(ci.low)
+                .add(ci.high));
   };
   for (const auto& group : by_method(runs)) {
     const RunResult& first = *group.front();
@@ -147,6 +201,34 @@ std::string summary_csv(const std::vector<RunResult>& runs, const ExperimentData
     for (const auto& scalar : scalars) {
       const auto member = scalar.second;  // a named copy: lambdas may not capture structured bindings in clang 14
       add(first.spec, scalar.first, "", "", per_item(metrics, [member](const RunMetrics& m) { return m.*member; }));
+    }
+    std::vector<ContinualMetrics> continual;
+    continual.reserve(group.size());
+    for (const RunResult* run : group) {
+      continual.push_back(continual_metrics(*run, single_task_reference(runs, run->spec.seed), data));
+    }
+    for (std::size_t j = 0; j < continual.front().tasks.size(); ++j) {
+      const std::string task = data.regimes[first.tasks[j]].config.name;
+      const std::pair<const char*, double TaskTransfer::*> per_task[] = {
+          {"forgetting_normalized", &TaskTransfer::forgetting_normalized},
+          {"forward_transfer", &TaskTransfer::forward_transfer},
+          {"auc_diff", &TaskTransfer::auc_diff}};
+      for (const auto& metric : per_task) {
+        const auto member = metric.second;
+        add(first.spec, metric.first, "", task,
+            per_item(continual, [&](const ContinualMetrics& m) { return m.tasks[j].*member; }));
+      }
+    }
+    const std::pair<const char*, double ContinualMetrics::*> continual_scalars[] = {
+        {"A", &ContinualMetrics::average_performance},
+        {"mean_forgetting_normalized", &ContinualMetrics::mean_forgetting_normalized},
+        {"backward_transfer", &ContinualMetrics::backward_transfer},
+        {"mean_forward_transfer", &ContinualMetrics::mean_forward_transfer},
+        {"mean_auc_diff", &ContinualMetrics::mean_auc_diff}};
+    for (const auto& scalar : continual_scalars) {
+      const auto member = scalar.second;
+      add(first.spec, scalar.first, "", "",
+          per_item(continual, [member](const ContinualMetrics& m) { return m.*member; }));
     }
   }
   return csv.text();

@@ -11,7 +11,14 @@ std::string rewards_csv(const std::vector<RunResult>& runs, const ExperimentData
 std::string forgetting_csv(const std::vector<RunResult>& runs, const ExperimentData& data, double sp_alpha);
 std::string stability_plasticity_csv(const std::vector<RunResult>& runs, double sp_alpha);
 std::string learning_curves_csv(const std::vector<RunResult>& runs, const ExperimentData& data);
-// mean, std (n − 1) and n over seeds, per method × λ × metric (× trained_through × task).
+// Continual World's metrics (DESIGN §8), per run: method, lambda, seed, A,
+// mean_forgetting_normalized, backward_transfer, mean_forward_transfer, mean_auc_diff, reference.
+std::string continual_metrics_csv(const std::vector<RunResult>& runs, const ExperimentData& data);
+// The same per task of each sequential run: normalized forgetting, the AUCs (raw and clipped)
+// of the run and of its single-task reference, their difference and FT_k.
+std::string task_metrics_csv(const std::vector<RunResult>& runs, const ExperimentData& data);
+// mean, std (n − 1), n and the 90 % bootstrap interval (ci_low, ci_high) over seeds, per
+// method × λ × metric (× trained_through × task); a metric defined for no seed has no row.
 std::string summary_csv(const std::vector<RunResult>& runs, const ExperimentData& data, double sp_alpha);
 
 // The runs of a run matrix (or shard): method, lambda, seed, run (its checkpoint folder).

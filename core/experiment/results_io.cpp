@@ -177,6 +177,8 @@ void write_result_files(const std::filesystem::path& out, const std::string& con
   write_file_atomically(out / "forgetting.csv", forgetting_csv(complete, data, sp_alpha));
   write_file_atomically(out / "stability_plasticity.csv", stability_plasticity_csv(complete, sp_alpha));
   write_file_atomically(out / "learning_curves.csv", learning_curves_csv(complete, data));
+  write_file_atomically(out / "continual_metrics.csv", continual_metrics_csv(complete, data));
+  write_file_atomically(out / "task_metrics.csv", task_metrics_csv(complete, data));
   write_file_atomically(out / "summary.csv", summary_csv(complete, data, sp_alpha));
   write_file_atomically(out / "runs.csv", runs_csv(runs));
 }
