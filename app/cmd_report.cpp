@@ -1,4 +1,4 @@
-// `otec-crl report DIR`: report.md (Tables III–VII ours beside the paper's) from the CSVs
+// `otec-crl report DIR`: report.md (Tables III–VII ours beside the paper's, the methods table) from the CSVs
 // of `train` (DIR) and `ablate` (DIR/ablation by default); `--table N` prints one table.
 #include <spdlog/spdlog.h>
 
@@ -38,11 +38,13 @@ int run_report(const ReportOptions& options) {
 
 Command add_report_command(CLI::App& app) {
   auto options = std::make_shared<ReportOptions>();
-  CLI::App* sub = app.add_subcommand("report", "Tables III-VII of the paper, ours beside the published, as Markdown");
+  CLI::App* sub = app.add_subcommand(
+      "report", "Tables III-VII of the paper (ours beside the published) and the methods table, as Markdown");
   sub->add_option("results", options->results, "a train output directory (e.g. results/paper)")->required();
   sub->add_option("--ablation", options->ablation, "an ablate output directory (default: RESULTS/ablation if present)");
   sub->add_option("--out", options->out, "where to write the report (default: RESULTS/report.md)");
-  sub->add_option("--table", options->table, "print only this table (3-7) to stdout")->check(CLI::Range(3, 7));
+  sub->add_option("--table", options->table, "print only this table to stdout: 3-7 the paper's, 8 the methods")
+      ->check(CLI::Range(3, 8));
   return {sub, [options] { return run_report(*options); }};
 }
 

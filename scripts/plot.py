@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Figures of the paper (Figs. 6-9 and a Table IV bar chart) from otec-crl's CSVs.
+"""Figures of the paper (Figs. 6-9, a Table IV bar chart) and of the method family from otec-crl's CSVs.
 
 Reads only the CSVs that `otec-crl train` (RESULTS) and `otec-crl ablate` (RESULTS/ablation,
 optional) write, and writes PNGs into RESULTS (or --out). Runs headless (Agg backend).
@@ -23,6 +23,7 @@ import numpy as np  # noqa: E402
 
 PAPER_LAMBDA = 5000.0
 COLORS = {"ppo": "#d62728", "ppo_ewc": "#1f77b4"}
+MARKERS = ["o", "s", "^", "D", "v", "P", "X", "<", ">", "*", "h"]
 
 
 class InputError(Exception):
@@ -205,6 +206,77 @@ def table4_bars(results, regimes, out):
     return save(fig, out, "table4_rewards.png")
 
 
+def method_label(method, lam):
+    return method if lam == 0 else f"{method} λ={lam:g}"
+
+
+def summary_intervals(results, metric):
+    """{(method, λ): (mean, ci_low, ci_high, n)} of one scalar metric of summary.csv, in file order."""
+    out = OrderedDict()
+    path = os.path.join(results, "summary.csv")
+    rows = read_csv(path)
+    if rows and "ci_low" not in rows[0]:
+        raise InputError(f"{path}: no ci_low/ci_high columns (an older otec-crl wrote it; rerun train or merge)")
+    for row in rows:
+        if row["metric"] == metric and row["task"] == "":
+            out[(row["method"], float(row["lambda"]))] = (
+                float(row["mean"]), float(row["ci_low"]), float(row["ci_high"]), int(row["n"]))
+    return out
+
+
+def error_bars(values):
+    """Asymmetric error bars (below, above the mean) of (mean, low, high, n) tuples."""
+    return np.array([[v[0] - v[1] for v in values], [v[2] - v[0] for v in values]])
+
+
+def methods_stability_plasticity(results, out):
+    s_all, p_all = summary_intervals(results, "S"), summary_intervals(results, "P")
+    # single_task has no agent trained through every task, hence no S or P of its own.
+    groups = [g for g in s_all if g in p_all and g[0] != "single_task"]
+    fig, ax = plt.subplots(figsize=(10, 6))
+    for i, g in enumerate(groups):
+        s, p = s_all[g], p_all[g]
+        ax.errorbar([s[0]], [p[0]], xerr=error_bars([s]), yerr=error_bars([p]), fmt=MARKERS[i % len(MARKERS)],
+                    color=plt.cm.tab10(i % 10), markersize=8, capsize=3, label=f"{method_label(*g)} (n = {s[3]})")
+    ax.set_xlabel("stability S = R on the first task after the last (avg reward per step)")
+    ax.set_ylabel("plasticity P = R on the last task after the last")
+    ax.set_title("Every method in the stability–plasticity plane\n(mean and 90 % bootstrap interval over seeds; "
+                 "upper right is better)")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8, loc="center left", bbox_to_anchor=(1.01, 0.5))
+    return save(fig, out, "methods_stability_plasticity.png")
+
+
+def methods_metrics(results, out):
+    panels = [("A", "average performance A (normalized)"),
+              ("mean_forgetting_normalized", "mean forgetting F (normalized)"),
+              ("mean_forward_transfer", "mean forward transfer FT")]
+    groups = list(summary_intervals(results, "A"))
+    colors = {g: plt.cm.tab10(i % 10) for i, g in enumerate(groups)}
+    fig, axes = plt.subplots(1, len(panels), figsize=(15, 5.2), sharey=True)
+    y = np.arange(len(groups))
+    for ax, (metric, title) in zip(axes, panels):
+        values = summary_intervals(results, metric)
+        shown = [i for i, g in enumerate(groups) if g in values]
+        if shown:
+            v = [values[groups[i]] for i in shown]
+            ax.barh([y[i] for i in shown], [x[0] for x in v], xerr=error_bars(v), capsize=3,
+                    color=[colors[groups[i]] for i in shown])
+        else:
+            note = "no single_task runs in these results:\nFT not computed" if metric == "mean_forward_transfer" else \
+                "not computed"
+            ax.text(0.5, 0.5, note, transform=ax.transAxes, ha="center", va="center", fontsize=10)
+        ax.axvline(0, color="gray", linewidth=0.8)
+        ax.set_title(title)
+        ax.grid(axis="x", alpha=0.3)
+    axes[0].set_yticks(y, [method_label(*g) for g in groups])
+    axes[0].invert_yaxis()
+    n = max(v[3] for v in summary_intervals(results, "A").values()) if groups else 0
+    fig.suptitle(f"Continual World's metrics per method (mean, 90 % bootstrap interval over n = {n} seeds; "
+                 "references have no F or FT)")
+    return save(fig, out, "methods_metrics.png")
+
+
 def main(argv):
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("results", help="a train output directory, e.g. results/paper")
@@ -224,6 +296,8 @@ def main(argv):
             fig_matrix(args.results, regimes, out, "ppo_ewc", "fig8_matrix_ppo_ewc.png", "Fig. 8 — retention matrix"),
             fig9_stability_plasticity(args.results, ablation, out),
             table4_bars(args.results, regimes, out),
+            methods_stability_plasticity(args.results, out),
+            methods_metrics(args.results, out),
         ]
     except (InputError, KeyError, ValueError) as e:
         print(f"plot.py: error: {e}", file=sys.stderr)

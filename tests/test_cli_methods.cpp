@@ -1,5 +1,6 @@
 // The method family from the command line: each method's own strength or --lambda for all,
 // `ablate --method`, interrupt → --resume to the same bytes and `eval` for every method.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <set>
@@ -178,4 +179,54 @@ TEST_CASE("multitask trains K·N steps in rollouts over every regime in turn", "
   }
   CHECK(ppo.size() == 2 * 4);
   CHECK(multitask == ppo);
+}
+
+TEST_CASE("forward transfer is computed against the single_task run of the same seed, and said when it is not",
+          "[cli][methods][transfer]") {
+  TempDir dir;
+  const auto both = run_cli("train " + kSmoke + " --methods ppo,single_task --seeds 1,2 --out " + dir.file("both"));
+  INFO(both.err);
+  REQUIRE(both.status == 0);
+  CHECK(both.err.find("forward transfer not computed") == std::string::npos);
+  const auto tasks = lines(slurp(dir.path() / "both/task_metrics.csv"));
+  REQUIRE(tasks.size() == 1 + 2 * 4);  // the sequential runs only: ppo × 2 seeds × 4 tasks
+  for (const char* seed : {"1", "2"}) {
+    // T1 trains from the same fresh agent as the reference's: AUC equal, FT exactly 0.
+    const std::string t1 = std::string("ppo,0,") + seed + ",T1,";
+    const auto row =
+        std::find_if(tasks.begin(), tasks.end(), [&](const std::string& r) { return r.rfind(t1, 0) == 0; });
+    REQUIRE(row != tasks.end());
+    CHECK(row->substr(row->size() - 4) == ",0,0");
+  }
+  const auto continual = lines(slurp(dir.path() / "both/continual_metrics.csv"));
+  CHECK(continual[1].substr(continual[1].size() - 12) == ",single_task");
+  CHECK(continual.back().substr(continual.back().size() - 4) == ",n/a");
+  CHECK(slurp(dir.path() / "both/summary.csv").find("ppo,0,mean_forward_transfer,,,") != std::string::npos);
+
+  // The single-task runs in another shard: the merge finds them.
+  const std::string flags = " --methods ppo,single_task --seeds 1,2 ";
+  REQUIRE(run_cli("-q train " + kSmoke + flags + "--shard 1/2 --out " + dir.file("s1")).status == 0);
+  const auto shard2 = run_cli("train " + kSmoke + flags + "--shard 2/2 --out " + dir.file("s2"));
+  REQUIRE(shard2.status == 0);
+  REQUIRE(run_cli("-q merge " + dir.file("merged") + " " + dir.file("s1") + " " + dir.file("s2")).status == 0);
+  for (const char* file : otec::test::kResultFiles) {
+    INFO(file);
+    CHECK(slurp(dir.path() / "merged" / file) == slurp(dir.path() / "both" / file));
+  }
+
+  const auto alone = run_cli("train " + kSmoke + " --methods ppo --seeds 1 --out " + dir.file("alone"));
+  REQUIRE(alone.status == 0);
+  CHECK(alone.err.find("forward transfer not computed for seed 1: no single_task run of that seed") !=
+        std::string::npos);
+}
+
+TEST_CASE("configs/methods.yaml reproduces the committed results/methods byte for byte", "[paper][cli][methods]") {
+  TempDir dir;
+  const std::string config = std::string(OTEC_SOURCE_DIR) + "/configs/methods.yaml";
+  const fs::path committed = std::string(OTEC_SOURCE_DIR) + "/results/methods";
+  REQUIRE(run_cli("-q train " + config + " --out " + dir.file("methods")).status == 0);
+  for (const char* file : otec::test::kResultFiles) {
+    INFO((committed / file).string() << " (regenerate with scripts/compare_methods.sh if a change is intended)");
+    CHECK(slurp(dir.path() / "methods" / file) == slurp(committed / file));
+  }
 }

@@ -49,7 +49,16 @@ TEST_CASE("report on a hand-made results directory gives the hand-computed table
   // Table VII.
   CHECK(has(md,
             "| PPO | 0.2200 ± 0.0283 | 0.2454 | 0.1200 ± 0.0283 | -0.3249 | 0.1700 ± 0.0283 | 0.1700 ± 0.0283 | 2 |"));
+  // The methods table: A = mean over tasks of s(R[last][k]) = (0.4 + 0.75)/2, (0.48 + 0.85)/2 for PPO;
+  // normalized F_T1 = 0.2/0.5 for both PPO seeds, 0.02/0.5 and 0.04/0.5 for EWC; two seeds, so the
+  // bootstrap interval spans them. No single_task runs: FT is not computed, and the report says so.
+  CHECK(has(md,
+            "| PPO | — | 2 | 0.620 [0.575, 0.665] | 0.400 [0.400, 0.400] | — | 0.2200 [0.2000, 0.2400] | "
+            "0.1200 [0.1000, 0.1400] | 0.1700 [0.1500, 0.1900] |"));
+  CHECK(has(md, "| PPO+EWC | 5000 | 2 | 0.653 [0.630, 0.675]; p 0.6043 | 0.060 [0.040, 0.080]; p 0.0374 | — |"));
+  CHECK(has(md, "forward transfer not computed for seeds 1, 2: no single_task run"));
   CHECK(has(md, "![](fig6_learning_curves.png)"));
+  CHECK(has(md, "![](methods_metrics.png)"));
 
   SECTION("--table prints one table; a table the paper does not have is a usage error") {
     const auto t6 = run_cli("-q report " + kFixture + " --table 6");
@@ -58,7 +67,7 @@ TEST_CASE("report on a hand-made results directory gives the hand-computed table
     CHECK_FALSE(has(t6.out, "Table VII"));
     const auto t5 = run_cli("-q report " + kFixture + " --table 5");
     CHECK(has(t5.out, "No ablation results"));
-    CHECK(run_cli("-q report " + kFixture + " --table 8").status == 2);
+    CHECK(run_cli("-q report " + kFixture + " --table 9").status == 2);
   }
   SECTION("a directory without results is a one-line status-2 error") {
     const auto bad = run_cli("-q report " + dir.path().string());
@@ -70,12 +79,15 @@ TEST_CASE("report on a hand-made results directory gives the hand-computed table
 
 TEST_CASE("scripts/plot.py writes every figure from the CSVs alone", "[report][plot]") {
   TempDir dir;
-  const auto r = run_shell("MPLBACKEND=Agg /usr/bin/python3 " + kSource + "/scripts/plot.py " + kFixture +
+  // The fixture has the CSVs `report` reads; `merge` writes the rest (summary.csv with its intervals).
+  REQUIRE(run_cli("-q merge " + dir.file("all") + " " + kFixture).status == 0);
+  const auto r = run_shell("MPLBACKEND=Agg /usr/bin/python3 " + kSource + "/scripts/plot.py " + dir.file("all") +
                            " --ablation " + kFixture + " --out " + dir.file("png"));
   INFO(r.err);
   REQUIRE(r.status == 0);
-  for (const char* png : {"fig6_learning_curves.png", "fig7_matrix_ppo.png", "fig8_matrix_ppo_ewc.png",
-                          "fig9_stability_plasticity.png", "table4_rewards.png"}) {
+  for (const char* png :
+       {"fig6_learning_curves.png", "fig7_matrix_ppo.png", "fig8_matrix_ppo_ewc.png", "fig9_stability_plasticity.png",
+        "table4_rewards.png", "methods_stability_plasticity.png", "methods_metrics.png"}) {
     INFO(png);
     const std::string bytes = slurp(dir.path() / "png" / png);
     REQUIRE(bytes.size() > 10000);

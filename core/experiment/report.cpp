@@ -1,11 +1,16 @@
 #include "core/experiment/report.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
+#include <limits>
 #include <sstream>
 
+#include "core/cl/methods.hpp"
 #include "core/common/errors.hpp"
 #include "core/common/format.hpp"
 #include "core/common/text_table.hpp"
+#include "core/experiment/continual_metrics.hpp"
 #include "core/experiment/metrics.hpp"
 #include "core/experiment/paper_reference.hpp"
 
@@ -226,6 +231,91 @@ std::string table7(const ResultSet& set) {
          format_double(set.config.experiment.sp_alpha) + " (Eq. 14).\n\n" + t.markdown() + p_line;
 }
 
+std::string with_interval(const std::vector<double>& all, int decimals) {
+  std::vector<double> values;
+  for (double v : all) {
+    if (!std::isnan(v)) values.push_back(v);
+  }
+  if (values.empty()) return kDash;
+  const Interval ci = bootstrap_interval(values);
+  return format_fixed(summarize(values).mean, decimals) + " [" + format_fixed(ci.low, decimals) + ", " +
+         format_fixed(ci.high, decimals) + "]";
+}
+
+// One cell of the methods table: mean [90 % interval], and Welch's p against PPO.
+std::string method_cell(const std::vector<double>& values, const std::vector<double>* ppo, int decimals) {
+  std::string cell = with_interval(values, decimals);
+  if (ppo == nullptr || cell == kDash) return cell;
+  std::vector<double> defined;
+  for (double v : values) {
+    if (!std::isnan(v)) defined.push_back(v);
+  }
+  return cell + "; p " + p_value(defined, *ppo);
+}
+
+std::string table8(const ResultSet& set) {
+  // (method, λ) groups in file order, i.e. the run matrix's.
+  std::vector<std::pair<std::string, double>> keys;
+  for (const auto& run : set.runs) {
+    const std::pair<std::string, double> key{run.spec.method, run.spec.lambda};
+    if (std::find(keys.begin(), keys.end(), key) == keys.end()) keys.push_back(key);
+  }
+  struct Column {
+    std::string name;
+    int decimals;
+    std::function<double(const RunMetrics&, const ContinualMetrics&)> value;
+    bool of_final_agent = false;  // single_task has no agent trained through every task
+  };
+  const std::vector<Column> columns = {
+      {"A", 3, [](const RunMetrics&, const ContinualMetrics& c) { return c.average_performance; }},
+      {"mean F (normalized)", 3,
+       [](const RunMetrics&, const ContinualMetrics& c) { return c.mean_forgetting_normalized; }},
+      {"mean FT", 3, [](const RunMetrics&, const ContinualMetrics& c) { return c.mean_forward_transfer; }},
+      {"S", 4, [](const RunMetrics& m, const ContinualMetrics&) { return m.stability; }, true},
+      {"P", 4, [](const RunMetrics& m, const ContinualMetrics&) { return m.plasticity; }, true},
+      {"J_SP", 4, [](const RunMetrics& m, const ContinualMetrics&) { return m.j_sp; }, true}};
+  const auto values_of = [&](const Group& g, const Column& column) {
+    std::vector<double> out;
+    for (std::size_t i = 0; i < g.runs.size(); ++i) {
+      const RunResult& run = *g.runs[i];
+      if (column.of_final_agent && method_info(run.spec.method).fresh_per_task) {
+        out.push_back(std::numeric_limits<double>::quiet_NaN());
+        continue;
+      }
+      out.push_back(column.value(
+          g.metrics[i], continual_metrics(run, single_task_reference(set.runs, run.spec.seed), set.reference)));
+    }
+    return out;
+  };
+  const Group ppo = make_group(set, "ppo", std::nullopt);
+  std::vector<std::string> header = {"method", "λ", "n"};
+  for (const auto& column : columns) header.push_back(column.name);
+  TextTable t(header);
+  for (const auto& [method, lambda] : keys) {
+    const Group g = make_group(set, method, lambda);
+    std::vector<std::string> row = {method_info(method).display, has_strength(method) ? format_double(lambda) : kDash,
+                                    n_of(g)};
+    for (const auto& column : columns) {
+      const std::vector<double> theirs = values_of(ppo, column);
+      const bool compare = method != "ppo" && !ppo.empty();
+      row.push_back(method_cell(values_of(g, column), compare ? &theirs : nullptr, column.decimals));
+    }
+    t.add_row(row);
+  }
+  const std::string note = missing_reference_note(set.runs);
+  return "### Methods — Continual World's metrics beside stability and plasticity (DESIGN §8)\n\n"
+         "Mean over seeds [90 % percentile-bootstrap interval, " +
+         std::to_string(kBootstrapResamples) +
+         " resamples]; p: two-sided Welch t-test against PPO. A = mean over tasks of the normalized score s(R) = "
+         "(R − R_random) / (R_oracle − R_random) after the last task (for single_task: each task's own agent on its "
+         "task); mean F = mean over tasks but the last of s(R[k][k]) − s(R[last][k]) (backward transfer is −F); "
+         "mean FT = mean over tasks of (AUC_k − AUC_k^b) / (1 − AUC_k^b), AUC the mean clipped score on task k "
+         "during its own training, b the single_task run of the same seed. S, P and J_SP are rewards (Eq. 13, 14, "
+         "17). The references have no forgetting or transfer of their own, and single_task no agent trained "
+         "through every task (—).\n\n" +
+         (note.empty() ? std::string() : "Note: " + note + ".\n\n") + t.markdown();
+}
+
 }  // namespace
 
 std::string report_table(const ReportInput& input, int table) {
@@ -240,8 +330,10 @@ std::string report_table(const ReportInput& input, int table) {
       return table6(input.train);
     case 7:
       return table7(input.train);
+    case 8:
+      return table8(input.train);
     default:
-      throw InputError("--table " + std::to_string(table) + ": the paper's result tables are 3 to 7");
+      throw InputError("--table " + std::to_string(table) + ": the tables are 3 to 7 (the paper's) and 8 (methods)");
   }
 }
 
@@ -258,13 +350,15 @@ std::string report_markdown(const ReportInput& input) {
       << "Ours: mean ± sample standard deviation (n − 1) over the seeds " << join(seeds, ", ") << ", "
       << e.timesteps_per_task << " steps per task. The paper's numbers (§4–§5) are printed as a reference; "
       << "nothing was tuned toward them.\n\n";
-  for (int table = 3; table <= 7; ++table) out << report_table(input, table) << "\n";
+  for (int table = 3; table <= 8; ++table) out << report_table(input, table) << "\n";
   out << "### Figures\n\n"
       << "- Fig. 6, learning curves: ![](fig6_learning_curves.png)\n"
       << "- Fig. 7, forgetting matrix of PPO: ![](fig7_matrix_ppo.png)\n"
       << "- Fig. 8, retention matrix of PPO+EWC: ![](fig8_matrix_ppo_ewc.png)\n"
       << "- Fig. 9, stability–plasticity plane with the λ sweep: ![](fig9_stability_plasticity.png)\n"
-      << "- Table IV as bars: ![](table4_rewards.png)\n";
+      << "- Table IV as bars: ![](table4_rewards.png)\n"
+      << "- Every method in the stability–plasticity plane: ![](methods_stability_plasticity.png)\n"
+      << "- A, mean F and mean FT of every method with their intervals: ![](methods_metrics.png)\n";
   return out.str();
 }
 
