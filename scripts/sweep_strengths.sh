@@ -30,27 +30,21 @@ for m in "${methods[@]}"; do
   echo "== $m: λ in ${grid[$m]}, seeds $seeds"
   build/otec-crl -q ablate configs/paper.yaml --method "$m" --lambda "0,${grid[$m]}" --seeds "$seeds" \
     --out "$out/$m" --force >/dev/null
-  rm -rf "${out:?}/$m/checkpoints"  # about 0.7 GB a method; A needs only rewards.csv
+  rm -rf "${out:?}/$m/checkpoints"  # about 0.7 GB a method; A is in continual_metrics.csv
 done
 /usr/bin/python3 - "$out" <<'PY'
 import csv, math, os, statistics, sys
 out = sys.argv[1]
 rows = []
 for method in sorted(os.listdir(out)):
-    path = os.path.join(out, method, "rewards.csv")
+    path = os.path.join(out, method, "continual_metrics.csv")
     if not os.path.isfile(path):
         continue
-    with open(path) as f:
-        records = list(csv.DictReader(f))
-    last = records[-1]["trained_through"] if records else None
-    # Per (λ, seed): A = mean over tasks of the normalized reward after the last task.
-    per_run = {}
-    for r in records:
-        if r["trained_through"] == last:
-            per_run.setdefault((float(r["lambda"]), int(r["seed"])), []).append(float(r["normalized"]))
+    # One row per (λ, seed), A as otec-crl computed it.
     by_lambda = {}
-    for (lam, _), scores in per_run.items():
-        by_lambda.setdefault(lam, []).append(sum(scores) / len(scores))
+    with open(path) as f:
+        for r in csv.DictReader(f):
+            by_lambda.setdefault(float(r["lambda"]), []).append(float(r["A"]))
     best = max((lam for lam in by_lambda if lam > 0), key=lambda lam: statistics.mean(by_lambda[lam]))
     for lam in sorted(by_lambda):
         values = by_lambda[lam]
