@@ -34,19 +34,22 @@ int run_eval(const EvalOptions& options) {
   prepare_output_directory(out, options.force);
   const ExperimentData data = prepare_experiment(config);
 
-  std::string csv = kRewardsHeader;
+  std::string csv = kRewardsHeader, plant_csv = kPlantHeader;
   std::vector<std::string> header = {"run", "trained through"};
   for (const auto& r : data.regimes) header.push_back(r.config.name);
   TextTable table(header);
   for (const auto& c : checkpoints) {
     const RunSpec spec{c.method, c.lambda, c.seed};
-    const std::vector<double> rewards = evaluate_checkpoint(c, config, data, options.checkpoints);
+    std::vector<PlantMeans> plant;
+    const std::vector<double> rewards = evaluate_checkpoint(c, config, data, options.checkpoints, &plant);
     append_reward_rows(csv, spec, c.trained_through, rewards, data);
+    if (config.env.is_open_cycle()) append_plant_rows(plant_csv, spec, c.trained_through, plant, data);
     std::vector<std::string> row = {spec.label(), c.trained_through};
     for (double r : rewards) row.push_back(format_fixed(r, 4));
     table.add_row(row);
   }
   write_file_atomically(out / "rewards.csv", csv);
+  if (config.env.is_open_cycle()) write_file_atomically(out / "plant.csv", plant_csv);
   std::cout << "Deterministic average reward per step on each regime's eval split\n\n" << table.render();
   spdlog::info("evaluated {} checkpoint(s); wrote {}", checkpoints.size(), (out / "rewards.csv").string());
   return 0;
@@ -60,7 +63,9 @@ Command add_eval_command(CLI::App& app) {
   sub->add_option("--checkpoints", options->checkpoints, "checkpoint directory (e.g. results/paper/checkpoints)")
       ->required();
   sub->add_option("--config", options->config, "evaluate on this config's regimes (default: the run's own config)");
-  sub->add_option("--out", options->out, "output directory for rewards.csv (default: <checkpoints>/../eval)");
+  sub->add_option(
+      "--out", options->out,
+      "output directory for rewards.csv (and plant.csv for env.plant: open_cycle; default: <checkpoints>/../eval)");
   sub->add_flag("--all", options->all, "every task's checkpoint, not only each run's last");
   sub->add_flag("--force", options->force, "overwrite results already in --out");
   add_set_option(*sub, options->overrides);

@@ -175,34 +175,38 @@ def fig9_stability_plasticity(results, ablation, out):
     return save(fig, out, "fig9_stability_plasticity.png")
 
 
-def table4_bars(results, regimes, out):
-    rows = read_csv(os.path.join(results, "rewards.csv"))
+def final_bars(ax, rows, regimes, column):
+    """Bars of `column` after the last task per regime, one per main group (mean ± 1 std over seeds)."""
     final = list(OrderedDict((r["trained_through"], None) for r in rows))[-1]
     groups = main_groups(rows)
-    oracle = {}
-    fig, ax = plt.subplots(figsize=(8, 4.8))
     width = 0.8 / max(1, len(groups))
     x = np.arange(len(regimes))
     for i, g in enumerate(groups):
         means, stds = [], []
         for k in regimes:
-            v = [float(r["avg_reward"]) for r in rows
+            v = [float(r[column]) for r in rows
                  if (r["method"], float(r["lambda"])) == g and r["trained_through"] == final and r["task"] == k]
             means.append(np.mean(v))
             stds.append(np.std(v, ddof=1) if len(v) > 1 else 0.0)
-        for r in rows:
-            oracle[r["task"]] = float(r["oracle_reward"])
         ax.bar(x + (i - (len(groups) - 1) / 2) * width, means, width, yerr=stds, capsize=4,
                color=COLORS[g[0]], label=f"{group_label(*g)} (n = {len(v)})")
-    ax.scatter(x, [oracle[k] for k in regimes], marker="_", s=900, color="black", linewidths=2, label="oracle",
-               zorder=3)
     ax.axhline(0, color="gray", linewidth=0.8)
     ax.set_xticks(x, regimes)
     ax.set_xlabel("regime (eval split)")
+    ax.grid(axis="y", alpha=0.3)
+    return final, x
+
+
+def table4_bars(results, regimes, out):
+    rows = read_csv(os.path.join(results, "rewards.csv"))
+    fig, ax = plt.subplots(figsize=(8, 4.8))
+    final, x = final_bars(ax, rows, regimes, "avg_reward")
+    oracle = {r["task"]: float(r["oracle_reward"]) for r in rows}
+    ax.scatter(x, [oracle[k] for k in regimes], marker="_", s=900, color="black", linewidths=2, label="oracle",
+               zorder=3)
     ax.set_ylabel("avg reward per step")
     ax.set_title(f"Table IV — reward after training through {final} (mean ± 1 std over seeds)")
     ax.legend(fontsize=9, loc="lower left")
-    ax.grid(axis="y", alpha=0.3)
     return save(fig, out, "table4_rewards.png")
 
 
@@ -277,6 +281,23 @@ def methods_metrics(results, out):
     return save(fig, out, "methods_metrics.png")
 
 
+def plant_net_kw(results, regimes, out):
+    """The open-cycle plant's net power after the last task per regime, beside the oracle's (plant.csv)."""
+    path = os.path.join(results, "plant.csv")
+    if not os.path.exists(path):
+        return None  # Eq. 4's dimensionless plant
+    rows = read_csv(path)
+    fig, ax = plt.subplots(figsize=(8, 4.8))
+    final, x = final_bars(ax, rows, regimes, "net_kw")
+    oracle = {r["task"]: float(r["oracle_net_kw"]) for r in rows}
+    ax.scatter(x, [oracle[k] for k in regimes], marker="_", s=900, color="black", linewidths=2,
+               label="oracle", zorder=3)
+    ax.set_ylabel("net power, kW")
+    ax.set_title(f"Open-cycle plant: net power after training through {final} (mean ± 1 std over seeds)")
+    ax.legend(fontsize=9, loc="upper right")
+    return save(fig, out, "plant_net_kw.png")
+
+
 def main(argv):
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("results", help="a train output directory, e.g. results/paper")
@@ -298,6 +319,7 @@ def main(argv):
             table4_bars(args.results, regimes, out),
             methods_stability_plasticity(args.results, out),
             methods_metrics(args.results, out),
+            plant_net_kw(args.results, regimes, out),
         ]
     except (InputError, KeyError, ValueError) as e:
         print(f"plot.py: error: {e}", file=sys.stderr)

@@ -31,7 +31,7 @@ TEST_CASE("rollouts store unclipped actions and bootstrap truncations with γ·V
   ppo.gamma = 0.9;
   PpoAgent agent(4, NetworkConfig{{8, 8}, "tanh", 0.5}, ppo, 3);
   const RegimeSplit split = tiny_split();
-  const EnvConfig env_config{"affine", 0.1};
+  const EnvConfig env_config{};  // affine actions, c = 0.1
   OtecEnv env(split, env_config);
   agent.start_task(env);
   agent.collect_rollout(env);

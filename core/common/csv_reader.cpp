@@ -1,5 +1,6 @@
 #include "core/common/csv_reader.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <fstream>
 #include <sstream>
@@ -86,6 +87,10 @@ std::size_t CsvFile::column(const std::string& name) const {
     if (header_[c] == name) return c;
   }
   throw InputError(source_ + ": no column '" + name + "'");
+}
+
+bool CsvFile::has_column(const std::string& name) const {
+  return std::find(header_.begin(), header_.end(), name) != header_.end();
 }
 
 void CsvFile::fail(std::size_t row, std::size_t column, const std::string& what) const {

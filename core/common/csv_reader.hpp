@@ -18,6 +18,7 @@ class CsvFile {
   std::size_t rows() const { return rows_.size(); }
   // Column index by name; throws InputError naming the file and the column.
   std::size_t column(const std::string& name) const;
+  bool has_column(const std::string& name) const;
   const std::string& text(std::size_t row, std::size_t column) const { return rows_[row][column]; }
   // The field as a number (exact inverse of format_double); throws InputError naming file:line.
   double number(std::size_t row, std::size_t column) const;

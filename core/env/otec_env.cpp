@@ -1,6 +1,7 @@
 #include "core/env/otec_env.hpp"
 
 #include "core/common/errors.hpp"
+#include "core/env/plant_reference.hpp"
 
 namespace otec {
 
@@ -16,12 +17,36 @@ RegimeSplit make_split(const Regime& regime, Split split) {
       out.observations(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(i)) = static_cast<float>(z[k]);
     }
     out.dt_hat.push_back(samples[i].dt_hat);
+    out.warm.push_back(samples[i].raw[0]);
+    out.cold.push_back(samples[i].cold);
   }
   return out;
 }
 
+namespace {
+
+PlantControls plant_controls(const float* action, ActionMap map) {
+  return {action_to_control(action[0], map), action_to_control(action[1], map), action_to_control(action[2], map)};
+}
+
+// The reward of `action` at sample t, and what the plant did.
+double sample_reward(const RegimeSplit& split, std::size_t t, const float* action, ActionMap map,
+                     const EnvConfig& config, StepInfo* info) {
+  if (config.is_open_cycle()) {
+    const PlantControls u = plant_controls(action, map);
+    const PlantState state = evaluate_plant(config.open_cycle, split.warm[t], split.cold[t], u);
+    if (info != nullptr) info->power = state.net_kw, info->controls = {u.warm_flow, u.flash_depth, u.cold_flow};
+    return plant_reward(config.open_cycle, state, u, split.reward);
+  }
+  const Controls u = controls_from_action(action, map);
+  if (info != nullptr) info->power = power(split.dt_hat[t], u, config.pumping_loss), info->controls = u;
+  return reward(split.dt_hat[t], u, config.pumping_loss, split.reward);
+}
+
+}  // namespace
+
 OtecEnv::OtecEnv(const RegimeSplit& split, const EnvConfig& config)
-    : split_(split), map_(parse_action_map(config.action_map)), pumping_loss_(config.pumping_loss) {
+    : split_(split), config_(config), map_(parse_action_map(config.action_map)) {
   if (split.length() < 1) throw RunError("regime " + split.regime + ": empty split");
 }
 
@@ -36,9 +61,7 @@ StepResult OtecEnv::step(const float* action) {
   StepResult r;
   const auto t = static_cast<std::size_t>(t_);
   r.info.dt_hat = split_.dt_hat[t];
-  r.info.controls = controls_from_action(action, map_);
-  r.info.power = power(r.info.dt_hat, r.info.controls, pumping_loss_);
-  r.reward = reward(r.info.dt_hat, r.info.controls, pumping_loss_, split_.reward);
+  r.reward = sample_reward(split_, t, action, map_, config_, &r.info);
   if (t_ + 1 < split_.length()) {
     ++t_;
   } else {
@@ -53,21 +76,54 @@ double mean_reward(const RegimeSplit& split, const Eigen::Ref<const Eigen::Matri
   const ActionMap map = parse_action_map(config.action_map);
   double sum = 0.0;
   for (Eigen::Index t = 0; t < split.length(); ++t) {
-    const Controls u = controls_from_action(actions.col(t).data(), map);
-    sum += reward(split.dt_hat[static_cast<std::size_t>(t)], u, config.pumping_loss, split.reward);
+    sum += sample_reward(split, static_cast<std::size_t>(t), actions.col(t).data(), map, config, nullptr);
   }
   return sum / static_cast<double>(split.length());
 }
 
 double mean_oracle_reward(const RegimeSplit& split, const EnvConfig& config) {
   double sum = 0.0;
-  for (double dt : split.dt_hat) sum += oracle_reward(dt, config.pumping_loss, split.reward);
+  for (std::size_t t = 0; t < split.dt_hat.size(); ++t) {
+    sum += config.is_open_cycle()
+               ? optimal_plant_controls(config.open_cycle, split.warm[t], split.cold[t], split.reward).reward
+               : oracle_reward(split.dt_hat[t], config.pumping_loss, split.reward);
+  }
   return sum / static_cast<double>(split.length());
 }
 
 double mean_random_reward(const RegimeSplit& split, const EnvConfig& config) {
   double sum = 0.0;
-  for (double dt : split.dt_hat) sum += random_reward(dt, config.pumping_loss, split.reward);
+  for (std::size_t t = 0; t < split.dt_hat.size(); ++t) {
+    sum += config.is_open_cycle()
+               ? mean_random_plant_reward(config.open_cycle, split.warm[t], split.cold[t], split.reward)
+               : random_reward(split.dt_hat[t], config.pumping_loss, split.reward);
+  }
+  return sum / static_cast<double>(split.length());
+}
+
+PlantMeans mean_plant_output(const RegimeSplit& split, const Eigen::Ref<const Eigen::MatrixXf>& actions,
+                             const EnvConfig& config) {
+  const ActionMap map = parse_action_map(config.action_map);
+  PlantMeans sum;
+  for (Eigen::Index t = 0; t < split.length(); ++t) {
+    const auto i = static_cast<std::size_t>(t);
+    const PlantState s =
+        evaluate_plant(config.open_cycle, split.warm[i], split.cold[i], plant_controls(actions.col(t).data(), map));
+    sum.net_kw += s.net_kw;
+    sum.gross_kw += s.gross_kw;
+    sum.pumping_kw += s.pumping_kw;
+    sum.fresh_water_m3_per_day += s.fresh_water_m3_per_day;
+  }
+  const auto n = static_cast<double>(split.length());
+  return {sum.net_kw / n, sum.gross_kw / n, sum.pumping_kw / n, sum.fresh_water_m3_per_day / n};
+}
+
+double mean_oracle_net_kw(const RegimeSplit& split, const EnvConfig& config) {
+  double sum = 0.0;
+  for (std::size_t t = 0; t < split.warm.size(); ++t) {
+    const PlantOptimum best = optimal_plant_controls(config.open_cycle, split.warm[t], split.cold[t], split.reward);
+    sum += evaluate_plant(config.open_cycle, split.warm[t], split.cold[t], best.controls).net_kw;
+  }
   return sum / static_cast<double>(split.length());
 }
 

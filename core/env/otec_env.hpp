@@ -15,8 +15,8 @@ namespace otec {
 enum class Split { train, eval };
 
 struct StepInfo {
-  double power = 0.0;
-  Controls controls;
+  double power = 0.0;  // Eq. 4's P, or the open-cycle plant's net kW
+  Controls controls;   // f, p, τ; for the open-cycle plant f, p, q (cold flow) in the same order
   double dt_hat = 0.0;
 };
 
@@ -29,12 +29,14 @@ struct StepResult {
 };
 
 // One split of a regime in the form the agent sees: standardized observations as a
-// (features × samples) matrix and ΔT̂ per sample.
+// (features × samples) matrix, ΔT̂ per sample, and for the open-cycle plant the warm (the
+// window's mean SST) and cold water temperatures.
 struct RegimeSplit {
   std::string regime;
   RewardConfig reward;
   Eigen::MatrixXf observations;  // kFeatureCount × length
   std::vector<double> dt_hat;
+  std::vector<double> warm, cold;  // °C
   Eigen::Index length() const { return observations.cols(); }
 };
 
@@ -52,8 +54,8 @@ class OtecEnv {
 
  private:
   const RegimeSplit& split_;
+  EnvConfig config_;  // a copy: cheap, and an env may outlive the config it was made from
   ActionMap map_;
-  double pumping_loss_;
   Eigen::Index t_ = 0;
 };
 
@@ -61,5 +63,15 @@ class OtecEnv {
 double mean_reward(const RegimeSplit& split, const Eigen::Ref<const Eigen::MatrixXf>& actions, const EnvConfig& config);
 double mean_oracle_reward(const RegimeSplit& split, const EnvConfig& config);
 double mean_random_reward(const RegimeSplit& split, const EnvConfig& config);
+
+// The open-cycle plant's output under deterministic controls, mean per sample of the split.
+struct PlantMeans {
+  double net_kw = 0.0, gross_kw = 0.0, pumping_kw = 0.0, fresh_water_m3_per_day = 0.0;
+};
+inline constexpr std::size_t kPlantQuantities = 4;  // the members of PlantMeans
+PlantMeans mean_plant_output(const RegimeSplit& split, const Eigen::Ref<const Eigen::MatrixXf>& actions,
+                             const EnvConfig& config);
+// The oracle's mean net power, kW (the open-cycle plant at its best controls per sample).
+double mean_oracle_net_kw(const RegimeSplit& split, const EnvConfig& config);
 
 }  // namespace otec

@@ -113,6 +113,7 @@ Checkpoint make_checkpoint(const TaskSnapshot& t, const ExperimentData& data, co
   c.config_yaml = config_yaml;
   for (std::size_t j = 0; j <= t.task; ++j) c.task_order.push_back(data.regimes[t.history.tasks[j]].config.name);
   c.rewards = t.history.rewards;
+  c.plant = t.history.plant;
   c.curve = t.history.curve;
   c.run_steps = t.history.run_steps;
   c.last_eval = t.history.last_eval;
@@ -157,6 +158,13 @@ std::string netcdf_bytes(const std::string& path, const Checkpoint& c) {
     const int v_curve_step = nc.var("curve_step", NC_INT64, {points}, "learning curve: env steps of the run");
     const int v_curve_reward =
         nc.var("curve_reward", NC_DOUBLE, {points, regimes}, "learning curve: mean eval reward per regime");
+    int v_plant = -1;
+    if (!c.plant.empty()) {
+      const int quantity = nc.dim("plant_quantity", kPlantQuantities);
+      v_plant = nc.var("plant", NC_DOUBLE, {trained, regimes, quantity},
+                       "open-cycle plant after task j on regime k: net_kw, gross_kw, pumping_kw, "
+                       "fresh_water_m3_per_day");
+    }
     nc.integer("format_version", c.format_version);
     nc.text(NC_GLOBAL, "method", c.method);
     nc.real("lambda", c.lambda);
@@ -222,6 +230,14 @@ std::string netcdf_bytes(const std::string& path, const Checkpoint& c) {
       curve_reward.insert(curve_reward.end(), point.rewards.begin(), point.rewards.end());
     }
     if (!rewards.empty()) nc.put(v_rewards, rewards.data());
+    if (v_plant >= 0) {
+      std::vector<double> plant;
+      for (const auto& row : c.plant) {
+        for (const PlantMeans& m : row)
+          plant.insert(plant.end(), {m.net_kw, m.gross_kw, m.pumping_kw, m.fresh_water_m3_per_day});
+      }
+      nc.put(v_plant, plant.data());
+    }
     if (!curve_task.empty()) {
       nc.put(v_curve_task, curve_task.data());
       nc.put(v_curve_step, curve_step.data());
@@ -288,6 +304,7 @@ class CheckpointReader {
     if (!v) fail("attribute " + std::string(name) + " missing");
     return *v;
   }
+  bool has_variable(const char* name) const { return file_.find_variable(name).has_value(); }
   // "" when the attribute is absent (checkpoints written before it existed).
   std::string optional_text(const char* name) const { return file_.text_attribute(NC_GLOBAL, name).value_or(""); }
   Eigen::VectorXf floats(const char* name, Eigen::Index expected) const {
@@ -391,6 +408,17 @@ Checkpoint read_checkpoint(const std::filesystem::path& path) {
     c.rewards.emplace_back(rewards.begin() + static_cast<std::ptrdiff_t>(j * regimes),
                            rewards.begin() + static_cast<std::ptrdiff_t>((j + 1) * regimes));
   }
+  if (in.has_variable("plant")) {
+    const std::vector<double> plant = in.doubles("plant");
+    if (plant.size() != c.task_order.size() * regimes * kPlantQuantities) in.fail("plant sizes");
+    for (std::size_t j = 0; j < c.task_order.size(); ++j) {
+      c.plant.emplace_back();
+      for (std::size_t k = 0; k < regimes; ++k) {
+        const double* m = plant.data() + (j * regimes + k) * kPlantQuantities;
+        c.plant.back().push_back({m[0], m[1], m[2], m[3]});
+      }
+    }
+  }
   const std::vector<double> task = in.doubles("curve_task"), step = in.doubles("curve_step");
   const std::vector<double> reward = in.doubles("curve_reward");
   if (task.size() != step.size() || reward.size() != task.size() * regimes) in.fail("learning curve sizes");
@@ -423,6 +451,7 @@ ResumePoint resume_point(const Checkpoint& c, const RunSpec& spec, const std::ve
   point.history.spec = spec;
   point.history.tasks = tasks;
   point.history.rewards = c.rewards;
+  point.history.plant = c.plant;
   point.history.curve = c.curve;
   point.history.run_steps = c.run_steps;
   point.history.last_eval = c.last_eval;

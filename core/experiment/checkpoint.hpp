@@ -42,6 +42,7 @@ struct Checkpoint {
   // learning curve (task index, run step, reward per regime) and the step counters.
   std::vector<std::string> task_order;
   std::vector<std::vector<double>> rewards;
+  std::vector<std::vector<PlantMeans>> plant;  // the open-cycle plant's output beside each R row (else empty)
   std::vector<CurvePoint> curve;
   long run_steps = 0, last_eval = 0;
 };

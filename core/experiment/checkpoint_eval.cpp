@@ -46,7 +46,7 @@ std::vector<Checkpoint> load_checkpoints(const std::filesystem::path& directory,
 }
 
 std::vector<double> evaluate_checkpoint(const Checkpoint& checkpoint, const Config& config, const ExperimentData& data,
-                                        const std::string& origin) {
+                                        const std::string& origin, std::vector<PlantMeans>* plant) {
   if (checkpoint.network.hidden != config.network.hidden ||
       checkpoint.network.activation != config.network.activation) {
     throw InputError(origin + ": checkpoint network " + describe_network(checkpoint.network) +
@@ -55,6 +55,7 @@ std::vector<double> evaluate_checkpoint(const Checkpoint& checkpoint, const Conf
   PpoAgent agent(checkpoint.observation_size, checkpoint.network, config.ppo,
                  static_cast<std::uint64_t>(checkpoint.seed));
   agent.parameters() = checkpoint.parameters;
+  if (plant != nullptr && config.env.is_open_cycle()) *plant = evaluate_plant_all(agent, data, config.env);
   return evaluate_all(agent, data, config.env);
 }
 

@@ -7,6 +7,7 @@
 #include "core/cl/methods.hpp"
 #include "core/common/errors.hpp"
 #include "core/common/format.hpp"
+#include "core/env/open_cycle_plant.hpp"
 #include "core/sst/cf_time.hpp"
 
 namespace otec {
@@ -20,6 +21,8 @@ void describe(ConfigVisitor& v, Config& c) {
                  "thermal regimes, trained in this order (default: the four COADS regimes of configs/paper.yaml)",
                  make_section_list(c.pipeline.regimes, [](ConfigVisitor& s, RegimeConfig& r) { describe(s, r); }));
   v.section("env", "OTEC environment", [&c](ConfigVisitor& s) { describe(s, c.env); });
+  v.section("plant", "open-cycle plant (env.plant: open_cycle)",
+            [&c](ConfigVisitor& s) { describe(s, c.env.open_cycle); });
   v.section("network", "actor and critic MLPs", [&c](ConfigVisitor& s) { describe(s, c.network); });
   v.section("ppo", "PPO hyperparameters", [&c](ConfigVisitor& s) { describe(s, c.ppo); });
   v.section("ewc", "Elastic Weight Consolidation", [&c](ConfigVisitor& s) { describe(s, c.ewc); });
@@ -91,6 +94,8 @@ void validate_regime(const RegimeConfig& r, const std::string& path, const Check
 void validate_learning(const Config& c, const Checker& check) {
   check.require(c.env.pumping_loss > 0, "env.pumping_loss",
                 "must be positive, got " + format_double(c.env.pumping_loss));
+  if (const auto problem = plant_problem(c.env.open_cycle))
+    check.require(false, "plant." + problem->first, problem->second);
   check.require(!c.network.hidden.empty(), "network.hidden", "must list at least one hidden layer width");
   for (int w : c.network.hidden)
     check.require(w > 0, "network.hidden", "widths must be positive, got " + std::to_string(w));

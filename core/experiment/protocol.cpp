@@ -23,7 +23,9 @@ std::size_t ExperimentData::index_of(const std::string& regime) const {
 
 ExperimentData prepare_experiment(const Config& config) {
   ExperimentData data;
-  data.regimes = build_regimes(config.pipeline);
+  PipelineConfig pipeline = config.pipeline;
+  pipeline.deep_water = config.env.is_open_cycle();  // the physical plant needs the real cold water
+  data.regimes = build_regimes(pipeline);
   for (const auto& regime : data.regimes) {
     data.train.push_back(make_split(regime, Split::train));
     data.eval.push_back(make_split(regime, Split::eval));
@@ -38,6 +40,7 @@ ExperimentData prepare_experiment(const Config& config) {
     data.oracle_train.push_back(mean_oracle_reward(data.train.back(), config.env));
     data.oracle_eval.push_back(mean_oracle_reward(data.eval.back(), config.env));
     data.random_eval.push_back(mean_random_reward(data.eval.back(), config.env));
+    if (config.env.is_open_cycle()) data.oracle_net_kw.push_back(mean_oracle_net_kw(data.eval.back(), config.env));
   }
   return data;
 }
@@ -70,6 +73,15 @@ std::vector<double> evaluate_all(const PpoAgent& agent, const ExperimentData& da
     rewards.push_back(r);
   }
   return rewards;
+}
+
+std::vector<PlantMeans> evaluate_plant_all(const PpoAgent& agent, const ExperimentData& data, const EnvConfig& env) {
+  std::vector<PlantMeans> out;
+  out.reserve(data.eval.size());
+  for (const auto& split : data.eval) {
+    out.push_back(mean_plant_output(split, agent.deterministic_actions(split.observations), env));
+  }
+  return out;
 }
 
 double normalized_score(double reward, double oracle, double random) {
@@ -172,6 +184,7 @@ RunResult run_protocol(const Config& config, const ExperimentData& data, const R
             {agent.network(), agent.parameters(), agent.buffer().observations, agent.fisher_rng(), &agent.buffer()});
       }
       result.rewards.push_back(evaluate_all(agent, data, config.env));
+      if (config.env.is_open_cycle()) result.plant.push_back(evaluate_plant_all(agent, data, config.env));
       if (observer.task_done) {
         observer.task_done({spec, j, data.regimes[tasks[j]].config.name, task_steps, result.rewards.back(), agent,
                             regularizer, result});

@@ -22,7 +22,8 @@ struct ExperimentData {
   std::vector<RegimeSplit> train;
   std::vector<RegimeSplit> eval;
   std::vector<double> oracle_train, oracle_eval, random_eval;  // per regime, mean per step
-  std::size_t index_of(const std::string& regime) const;       // throws InputError if unknown
+  std::vector<double> oracle_net_kw;  // per regime, the open-cycle oracle's mean net power (empty: Eq. 4)
+  std::size_t index_of(const std::string& regime) const;  // throws InputError if unknown
 };
 
 ExperimentData prepare_experiment(const Config& config);
@@ -47,8 +48,9 @@ const char* run_status_name(RunStatus status);
 
 struct RunResult {
   RunSpec spec;
-  std::vector<std::size_t> tasks;            // regime index of each task, in training order
-  std::vector<std::vector<double>> rewards;  // R[j][k]: after task j, on regime k (Eq. 15)
+  std::vector<std::size_t> tasks;              // regime index of each task, in training order
+  std::vector<std::vector<double>> rewards;    // R[j][k]: after task j, on regime k (Eq. 15)
+  std::vector<std::vector<PlantMeans>> plant;  // the open-cycle plant's output, like rewards (empty for Eq. 4)
   std::vector<CurvePoint> curve;
   long run_steps = 0;  // env steps trained so far
   long last_eval = 0;  // run step of the last learning-curve evaluation
@@ -84,6 +86,8 @@ struct ResumePoint {
 
 // Mean per-step reward of the deterministic policy on each regime's eval split.
 std::vector<double> evaluate_all(const PpoAgent& agent, const ExperimentData& data, const EnvConfig& env);
+// The open-cycle plant's mean output under the deterministic policy on each regime's eval split.
+std::vector<PlantMeans> evaluate_plant_all(const PpoAgent& agent, const ExperimentData& data, const EnvConfig& env);
 
 // (R − R_random) / (R_oracle − R_random): 0 for random controls, 1 for the oracle.
 double normalized_score(double reward, double oracle, double random);

@@ -316,6 +316,53 @@ std::string table8(const ResultSet& set) {
          (note.empty() ? std::string() : "Note: " + note + ".\n\n") + t.markdown();
 }
 
+std::string table9(const ResultSet& set) {
+  std::string head = "### Plant — the open-cycle plant's output in kW and m³/day (DESIGN §9)\n\n";
+  if (set.reference.oracle_net_kw.empty()) {
+    return head + "Not the open-cycle plant (env.plant: paper): Eq. 4's power is dimensionless.\n";
+  }
+  std::vector<std::pair<std::string, double>> keys;
+  for (const auto& run : set.runs) {
+    const std::pair<std::string, double> key{run.spec.method, run.spec.lambda};
+    if (std::find(keys.begin(), keys.end(), key) == keys.end()) keys.push_back(key);
+  }
+  TextTable t({"method", "regime", "oracle net kW", "net kW after its task", "net kW after the last",
+               "share of the oracle", "gross kW", "pumping kW", "fresh water m³/day", "n"});
+  for (const auto& [method, lambda] : keys) {
+    const Group g = make_group(set, method, lambda);
+    const std::string label =
+        method_info(method).display + (has_strength(method) ? " λ = " + format_double(lambda) : std::string());
+    for (std::size_t k = 0; k < set.regimes.size(); ++k) {
+      const double oracle = set.reference.oracle_net_kw[k];
+      const auto at = [&](double PlantMeans::*member, bool own_task) {
+        std::vector<double> out;
+        for (const RunResult* run : g.runs) {
+          std::size_t j = run->plant.size() - 1;
+          if (own_task) {
+            const auto it = std::find(run->tasks.begin(), run->tasks.end(), k);
+            if (it == run->tasks.end()) continue;
+            j = static_cast<std::size_t>(it - run->tasks.begin());
+          }
+          if (j < run->plant.size()) out.push_back(run->plant[j][k].*member);
+        }
+        return out;
+      };
+      const auto net_last = at(&PlantMeans::net_kw, false);
+      const double share = net_last.empty() || oracle == 0.0 ? std::nan("") : summarize(net_last).mean / oracle;
+      t.add_row({label, set.regimes[k].name, format_fixed(oracle, 1), mean_std(at(&PlantMeans::net_kw, true), 1),
+                 mean_std(net_last, 1), std::isnan(share) ? kDash : format_fixed(100.0 * share, 1) + " %",
+                 mean_std(at(&PlantMeans::gross_kw, false), 1), mean_std(at(&PlantMeans::pumping_kw, false), 1),
+                 mean_std(at(&PlantMeans::fresh_water_m3_per_day, false), 0), n_of(g)});
+    }
+  }
+  return head +
+         "Mean ± std over seeds of the deterministic policy's mean output on each regime's eval split: net power "
+         "after training on the regime and after the last task (their difference is forgetting in kW), gross, "
+         "pumping and fresh water after the last task, beside the oracle's net power (the best controls per "
+         "sample for the regime's reward).\n\n" +
+         t.markdown();
+}
+
 }  // namespace
 
 std::string report_table(const ReportInput& input, int table) {
@@ -332,8 +379,11 @@ std::string report_table(const ReportInput& input, int table) {
       return table7(input.train);
     case 8:
       return table8(input.train);
+    case 9:
+      return table9(input.train);
     default:
-      throw InputError("--table " + std::to_string(table) + ": the tables are 3 to 7 (the paper's) and 8 (methods)");
+      throw InputError("--table " + std::to_string(table) +
+                       ": the tables are 3 to 7 (the paper's), 8 (methods) and 9 (the open-cycle plant)");
   }
 }
 
@@ -351,6 +401,7 @@ std::string report_markdown(const ReportInput& input) {
       << e.timesteps_per_task << " steps per task. The paper's numbers (§4–§5) are printed as a reference; "
       << "nothing was tuned toward them.\n\n";
   for (int table = 3; table <= 8; ++table) out << report_table(input, table) << "\n";
+  if (!set.reference.oracle_net_kw.empty()) out << report_table(input, 9) << "\n";
   out << "### Figures\n\n"
       << "- Fig. 6, learning curves: ![](fig6_learning_curves.png)\n"
       << "- Fig. 7, forgetting matrix of PPO: ![](fig7_matrix_ppo.png)\n"
@@ -359,6 +410,9 @@ std::string report_markdown(const ReportInput& input) {
       << "- Table IV as bars: ![](table4_rewards.png)\n"
       << "- Every method in the stability–plasticity plane: ![](methods_stability_plasticity.png)\n"
       << "- A, mean F and mean FT of every method with their intervals: ![](methods_metrics.png)\n";
+  if (!set.reference.oracle_net_kw.empty()) {
+    out << "- The open-cycle plant's net power beside the oracle's: ![](plant_net_kw.png)\n";
+  }
   return out.str();
 }
 

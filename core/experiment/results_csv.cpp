@@ -16,6 +16,9 @@ namespace otec {
 const char* const kRewardsHeader =
     "method,lambda,seed,trained_through,task,avg_reward,oracle_reward,random_reward,normalized\n";
 
+const char* const kPlantHeader =
+    "method,lambda,seed,trained_through,task,net_kw,gross_kw,pumping_kw,fresh_water_m3_per_day,oracle_net_kw\n";
+
 namespace {
 
 CsvRow run_columns(const RunSpec& spec) {
@@ -66,6 +69,32 @@ void append_reward_rows(std::string& csv, const RunSpec& spec, const std::string
     csv += row.text();
     csv += '\n';
   }
+}
+
+void append_plant_rows(std::string& csv, const RunSpec& spec, const std::string& trained_through,
+                       const std::vector<PlantMeans>& plant, const ExperimentData& data) {
+  for (std::size_t k = 0; k < plant.size(); ++k) {
+    CsvRow row = run_columns(spec);
+    row.add(trained_through)
+        .add(data.regimes[k].config.name)
+        .add(plant[k].net_kw)
+        .add(plant[k].gross_kw)
+        .add(plant[k].pumping_kw)
+        .add(plant[k].fresh_water_m3_per_day)
+        .add(data.oracle_net_kw[k]);
+    csv += row.text();
+    csv += '\n';
+  }
+}
+
+std::string plant_csv(const std::vector<RunResult>& runs, const ExperimentData& data) {
+  std::string csv = kPlantHeader;
+  for (const auto& run : runs) {
+    for (std::size_t j = 0; j < run.plant.size(); ++j) {
+      append_plant_rows(csv, run.spec, data.regimes[run.tasks[j]].config.name, run.plant[j], data);
+    }
+  }
+  return csv;
 }
 
 std::string rewards_csv(const std::vector<RunResult>& runs, const ExperimentData& data) {

@@ -30,6 +30,12 @@ std::string final_reward_table(const std::vector<RunResult>& runs, const Experim
 
 // Table V analogue: per (method, λ) group, S and P (mean ± std, n) and mean J_SP.
 std::string ablation_table(const std::vector<RunResult>& runs, double sp_alpha);
+// plant.csv (the open-cycle plant): the mean output of each evaluation R[j][k] on the eval
+// split, beside the oracle's net power.
+std::string plant_csv(const std::vector<RunResult>& runs, const ExperimentData& data);
+void append_plant_rows(std::string& csv, const RunSpec& spec, const std::string& trained_through,
+                       const std::vector<PlantMeans>& plant, const ExperimentData& data);
+extern const char* const kPlantHeader;
 // The rows of rewards.csv for one evaluation (used by `eval` too).
 void append_reward_rows(std::string& csv, const RunSpec& spec, const std::string& trained_through,
                         const std::vector<double>& rewards, const ExperimentData& data);

@@ -53,6 +53,7 @@ std::vector<RegimeRow> read_regimes(const CsvFile& csv) {
     row.oracle_train = csv.number(r, csv.column("oracle_train"));
     row.oracle_eval = csv.number(r, csv.column("oracle_eval"));
     row.random_eval = csv.number(r, csv.column("random_eval"));
+    if (csv.has_column("oracle_net_kw")) row.oracle_net_kw = csv.number(r, csv.column("oracle_net_kw"));
     rows.push_back(row);
   }
   if (rows.empty()) throw InputError(csv.source() + ": no regimes");
@@ -69,8 +70,32 @@ ExperimentData reference_of(const std::vector<RegimeRow>& rows) {
     data.oracle_train.push_back(row.oracle_train);
     data.oracle_eval.push_back(row.oracle_eval);
     data.random_eval.push_back(row.random_eval);
+    if (row.oracle_net_kw) data.oracle_net_kw.push_back(*row.oracle_net_kw);
   }
   return data;
+}
+
+// plant.csv: per run, R's evaluations in order, the plant's output on every regime.
+void read_plant(const CsvFile& csv, const ExperimentData& data, const std::map<RunKey, std::size_t>& index,
+                std::vector<RunResult>& runs) {
+  const std::size_t task_col = csv.column("task");
+  const std::size_t columns[] = {csv.column("net_kw"), csv.column("gross_kw"), csv.column("pumping_kw"),
+                                 csv.column("fresh_water_m3_per_day")};
+  for (std::size_t r = 0; r < csv.rows(); ++r) {
+    const auto it = index.find(run_key(csv, r));
+    if (it == index.end()) {
+      throw InputError(csv.source() + ":" + std::to_string(r + 2) + ": a run that rewards.csv does not have");
+    }
+    RunResult& run = runs[it->second];
+    const std::size_t task = regime_at(csv, r, task_col, data);
+    if (run.plant.empty() || run.plant.back().size() == data.regimes.size()) run.plant.emplace_back();
+    if (task != run.plant.back().size() || run.plant.size() > run.rewards.size()) {
+      throw InputError(csv.source() + ":" + std::to_string(r + 2) +
+                       ": expected every regime in regimes.csv order after each trained task, as in rewards.csv");
+    }
+    run.plant.back().push_back(
+        {csv.number(r, columns[0]), csv.number(r, columns[1]), csv.number(r, columns[2]), csv.number(r, columns[3])});
+  }
 }
 
 // rewards.csv holds, per run in order, R[j][k] for each trained task j and every regime k.
@@ -156,6 +181,8 @@ ResultSet load_results(const std::filesystem::path& dir) {
   std::map<RunKey, std::size_t> index;
   set.runs = read_rewards(CsvFile::read(dir / "rewards.csv"), set.reference, index);
   read_curves(CsvFile::read(dir / "learning_curves.csv"), set.reference, index, set.runs);
+  if (!set.reference.oracle_net_kw.empty())
+    read_plant(CsvFile::read(dir / "plant.csv"), set.reference, index, set.runs);
   return set;
 }
 
@@ -180,6 +207,7 @@ void write_result_files(const std::filesystem::path& out, const std::string& con
   write_file_atomically(out / "continual_metrics.csv", continual_metrics_csv(complete, data));
   write_file_atomically(out / "task_metrics.csv", task_metrics_csv(complete, data));
   write_file_atomically(out / "summary.csv", summary_csv(complete, data, sp_alpha));
+  if (!data.oracle_net_kw.empty()) write_file_atomically(out / "plant.csv", plant_csv(complete, data));
   write_file_atomically(out / "runs.csv", runs_csv(runs));
 }
 

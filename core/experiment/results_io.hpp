@@ -3,6 +3,7 @@
 // `report` work on. Numbers round-trip exactly (format_double ↔ from_chars), so results
 // rebuilt from the CSVs give the same CSV bytes again.
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,7 @@ struct RegimeRow {
   long n_train = 0, n_eval = 0;
   double mu_sst = 0, sigma_sst = 0, min_sst = 0, max_sst = 0, dt_hat_mean = 0;
   double oracle_train = 0, oracle_eval = 0, random_eval = 0;
+  std::optional<double> oracle_net_kw;  // the open-cycle plant's column
 };
 
 struct ResultSet {
@@ -29,7 +31,8 @@ struct ResultSet {
   std::vector<RunResult> runs;  // in file order
 };
 
-// Reads config.resolved.yaml, regimes.csv, rewards.csv and learning_curves.csv of `dir`.
+// Reads config.resolved.yaml, regimes.csv, rewards.csv, learning_curves.csv (and, for the
+// open-cycle plant, plant.csv) of `dir`.
 // Throws InputError naming the file (and line) when one is missing or inconsistent.
 ResultSet load_results(const std::filesystem::path& dir);
 

@@ -101,7 +101,7 @@ BoxField read_box(const SstCatalog& catalog, const RegionConfig& region, const s
                      std::to_string(static_cast<long long>(cells)) +
                      " cell-steps, more than 268 million: narrow the box or the months");
   }
-  std::vector<double> slab;
+  std::vector<double> slab, deeper;
   box.values.reserve(steps.size() * lats.indices.size() * lons.indices.size());
 
   std::unique_ptr<NcFile> open_file;
@@ -124,17 +124,28 @@ BoxField read_box(const SstCatalog& catalog, const RegionConfig& region, const s
     count[static_cast<std::size_t>(layout.lon_dim)] = cols;
     if (layout.time_dim >= 0) start[static_cast<std::size_t>(layout.time_dim)] = step.index;
     slab.resize(rows * cols);
+    const bool interpolated = layout.depth_dim >= 0 && layout.depth_weight > 0.0;
+    if (layout.depth_dim >= 0) start[static_cast<std::size_t>(layout.depth_dim)] = layout.depth_upper;
     open_file->read_slab(varid, start, count, slab.data());
+    if (interpolated) {
+      start[static_cast<std::size_t>(layout.depth_dim)] = layout.depth_lower;
+      deeper.resize(rows * cols);
+      open_file->read_slab(varid, start, count, deeper.data());
+    }
     // Row-major over the variable's own dimension order: lat may come after lon.
     const bool lat_first = layout.lat_dim < layout.lon_dim;
     const std::size_t lat_stride = lat_first ? cols : 1;
     const std::size_t lon_stride = lat_first ? 1 : rows;
     for (std::size_t i : lats.indices) {
       for (std::size_t j : lons.indices) {
-        const double raw = slab[(i - *imin) * lat_stride + (j - *jmin) * lon_stride];
-        const double value = is_missing(raw, layout)
-                                 ? std::nan("")
-                                 : raw * layout.scale_factor + layout.add_offset + layout.celsius_offset;
+        const std::size_t at = (i - *imin) * lat_stride + (j - *jmin) * lon_stride;
+        const auto unpack = [&layout](double raw) {
+          return is_missing(raw, layout) ? std::nan("")
+                                         : raw * layout.scale_factor + layout.add_offset + layout.celsius_offset;
+        };
+        double value = unpack(slab[at]);
+        // Linear in depth between the levels around it; missing if either is (the sea floor).
+        if (interpolated) value += layout.depth_weight * (unpack(deeper[at]) - value);
         box.values.push_back(static_cast<float>(value));
       }
     }

@@ -5,9 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "core/common/errors.hpp"
 #include "core/common/format.hpp"
+#include "core/sst/deep_water.hpp"
 
 namespace otec {
 
@@ -34,7 +36,7 @@ Standardization fit_standardization(const std::vector<Sample>& samples) {
   return s;
 }
 
-std::vector<Sample> window_samples(const BoxField& box, const FeatureConfig& features, double cold_water_temperature,
+std::vector<Sample> window_samples(const BoxField& box, const FeatureConfig& features, const ColdWater& cold,
                                    RegimeStats& stats) {
   const WindowConfig& w = features.window;
   const auto wlat = static_cast<std::size_t>(w.lat_cells), wlon = static_cast<std::size_t>(w.lon_cells),
@@ -48,17 +50,28 @@ std::vector<Sample> window_samples(const BoxField& box, const FeatureConfig& fea
       for (std::size_t j0 = 0; j0 + wlon <= box.n_lon(); j0 += static_cast<std::size_t>(w.lon_stride)) {
         ++stats.windows;
         valid.clear();
+        double deep_sum = 0.0;
+        std::size_t deep_cells = 0;
         for (std::size_t t = t0; t < t0 + wt; ++t) {
           for (std::size_t i = i0; i < i0 + wlat; ++i) {
             for (std::size_t j = j0; j < j0 + wlon; ++j) {
               const float v = box.at(t, i, j);
               if (!std::isnan(v)) valid.push_back(v);
+              if (cold.cells != nullptr) {
+                const float c = (*cold.cells)[(t * box.n_lat() + i) * box.n_lon() + j];
+                if (!std::isnan(c)) deep_sum += c, ++deep_cells;
+              }
             }
           }
         }
         if (valid.empty() ||
             static_cast<double>(valid.size()) < features.min_valid_fraction * static_cast<double>(cells)) {
           ++stats.windows_dropped;
+          continue;
+        }
+        // No deep water under the window (shelf, land at depth): no OTEC site.
+        if (cold.cells != nullptr && deep_cells == 0) {
+          ++stats.windows_no_deep_water;
           continue;
         }
         double sum = 0.0;
@@ -72,7 +85,8 @@ std::vector<Sample> window_samples(const BoxField& box, const FeatureConfig& fea
         s.lon = (box.lon[j0] + box.lon[j0 + wlon - 1]) / 2.0;
         s.raw = {mean, std::sqrt(squares / static_cast<double>(valid.size())),
                  *std::min_element(valid.begin(), valid.end()), *std::max_element(valid.begin(), valid.end())};
-        s.dt_hat = (mean - cold_water_temperature) / features.delta_t_scale;
+        s.cold = cold.cells != nullptr ? deep_sum / static_cast<double>(deep_cells) : cold.constant;
+        s.dt_hat = (mean - s.cold) / features.delta_t_scale;
         samples.push_back(s);
       }
     }
@@ -103,7 +117,8 @@ void fill_cell_statistics(const BoxField& box, RegimeStats& stats) {
   stats.max_sst = hi;
 }
 
-Regime build_one_regime(const SstCatalog& catalog, const PipelineConfig& config, const RegimeConfig& rc) {
+Regime build_one_regime(const SstCatalog& catalog, const SstCatalog* deep, const PipelineConfig& config,
+                        const RegimeConfig& rc) {
   const std::string who = "regime " + rc.name + ": ";
   Regime regime;
   regime.config = rc;
@@ -118,7 +133,15 @@ Regime build_one_regime(const SstCatalog& catalog, const PipelineConfig& config,
   fill_cell_statistics(box, regime.stats);
   if (regime.stats.valid_cells == 0) throw InputError(who + "selects no valid SST cell (all land or missing)");
 
-  std::vector<Sample> samples = window_samples(box, config.features, config.data.cold_water_temperature, regime.stats);
+  std::vector<float> deep_cells;
+  if (deep != nullptr) deep_cells = deep_water_cells(*deep, box, rc.region);
+  const ColdWater cold{config.data.cold_water_temperature, deep != nullptr ? &deep_cells : nullptr};
+  std::vector<Sample> samples = window_samples(box, config.features, cold, regime.stats);
+  if (samples.empty() && regime.stats.windows_no_deep_water > 0) {
+    throw InputError(who + "no window has deep water at " + format_double(config.data.cold_water.depth) +
+                     " m in data.cold_water (" + std::to_string(regime.stats.windows_no_deep_water) +
+                     " windows over the shelf or land): move the region offshore or make the depth shallower");
+  }
   if (samples.empty()) {
     throw InputError(who + "no window has enough valid cells (region " + std::to_string(box.n_lat()) + "x" +
                      std::to_string(box.n_lon()) + " cells x " + std::to_string(box.dates.size()) +
@@ -126,9 +149,16 @@ Regime build_one_regime(const SstCatalog& catalog, const PipelineConfig& config,
                      std::to_string(config.features.window.lon_cells) + "x" +
                      std::to_string(config.features.window.time_steps) + ")");
   }
-  double dt_sum = 0.0;
-  for (const auto& s : samples) dt_sum += s.dt_hat;
-  regime.stats.dt_hat_mean = dt_sum / static_cast<double>(samples.size());
+  double dt_sum = 0.0, cold_sum = 0.0, delta_sum = 0.0;
+  for (const auto& s : samples) {
+    dt_sum += s.dt_hat;
+    cold_sum += s.cold;
+    delta_sum += s.raw[0] - s.cold;
+  }
+  const auto n = static_cast<double>(samples.size());
+  regime.stats.dt_hat_mean = dt_sum / n;
+  regime.stats.t_cold_mean = cold_sum / n;
+  regime.stats.delta_t_mean = delta_sum / n;
 
   // Chronological split: samples are time-major, so the first part is the earliest.
   if (config.split.train_fraction >= 1.0) {
@@ -145,9 +175,13 @@ Regime build_one_regime(const SstCatalog& catalog, const PipelineConfig& config,
                      std::to_string(regime.eval.size()) + " eval samples; each split needs at least 2 " +
                      "(enlarge the region or change split.train_fraction)");
   }
-  spdlog::info("regime {}: {} cells x {} time steps, {} samples ({} train, {} eval), {} of {} windows dropped", rc.name,
-               box.n_lat() * box.n_lon(), box.dates.size(), samples.size(), regime.train.size(), regime.eval.size(),
-               regime.stats.windows_dropped, regime.stats.windows);
+  spdlog::info("regime {}: {} cells x {} time steps, {} samples ({} train, {} eval), {} of {} windows dropped{}",
+               rc.name, box.n_lat() * box.n_lon(), box.dates.size(), samples.size(), regime.train.size(),
+               regime.eval.size(), regime.stats.windows_dropped, regime.stats.windows,
+               deep != nullptr ? fmt::format(", {} without deep water; mean T_c {:.2f} °C, mean ΔT {:.2f} K",
+                                             regime.stats.windows_no_deep_water, regime.stats.t_cold_mean,
+                                             regime.stats.delta_t_mean)
+                               : std::string());
   return regime;
 }
 
@@ -155,8 +189,15 @@ Regime build_one_regime(const SstCatalog& catalog, const PipelineConfig& config,
 
 std::vector<Regime> build_regimes(const PipelineConfig& config) {
   const SstCatalog catalog = open_sst_catalog(config.data.sst);
+  std::optional<SstCatalog> deep;
+  const ColdWaterConfig& cw = config.data.cold_water;
+  if (config.deep_water && !cw.files.empty()) {
+    deep = open_field_catalog({cw.files, cw.variable, "data.cold_water", cw.depth, cw.units});
+  }
   std::vector<Regime> regimes;
-  for (const auto& rc : config.regimes) regimes.push_back(build_one_regime(catalog, config, rc));
+  for (const auto& rc : config.regimes) {
+    regimes.push_back(build_one_regime(catalog, deep ? &*deep : nullptr, config, rc));
+  }
   // Paper §3.3: z-score on the training split (per regime by default).
   const std::string& mode = config.features.standardize;
   const Standardization global = fit_standardization(regimes.front().train);

@@ -18,7 +18,8 @@ struct Sample {
   double lat = 0.0;   // window centre
   double lon = 0.0;
   Features raw{};       // °C
-  double dt_hat = 0.0;  // (mean − T_cold) / delta_t_scale
+  double cold = 0.0;    // T_c of the window's deep water (or the constant), °C
+  double dt_hat = 0.0;  // (mean − T_c) / delta_t_scale
 };
 
 // z = (x − mean) / std per feature.
@@ -34,6 +35,9 @@ struct RegimeStats {
   double dt_hat_mean = 0.0;                                            // over all samples
   std::size_t windows = 0;                                             // windows considered
   std::size_t windows_dropped = 0;                                     // below min_valid_fraction
+  std::size_t windows_no_deep_water = 0;  // with deep water from data: windows without a valid deep cell
+  double t_cold_mean = 0.0;               // over all samples, °C
+  double delta_t_mean = 0.0;              // mean of μSST − T_c over all samples, K
 };
 
 struct Regime {
@@ -49,11 +53,24 @@ struct PipelineConfig {
   FeatureConfig features;
   SplitConfig split;
   std::vector<RegimeConfig> regimes;
+  // Each window's T_c from data.cold_water (the open-cycle plant) rather than the constant.
+  bool deep_water = false;
 };
 
-// Samples of one box, time-major, then latitude ascending, then eastward.
-std::vector<Sample> window_samples(const BoxField& box, const FeatureConfig& features, double cold_water_temperature,
+// The cold water of a box's cells: the constant, or from data a value per cell (NaN: none).
+struct ColdWater {
+  double constant = 4.5;
+  const std::vector<float>* cells = nullptr;  // [time][lat][lon] like BoxField::values
+};
+
+// Samples of one box, time-major, then latitude ascending, then eastward. With cold water per
+// cell, a window's T_c is the mean over its cells that have deep water; none: dropped, counted.
+std::vector<Sample> window_samples(const BoxField& box, const FeatureConfig& features, const ColdWater& cold,
                                    RegimeStats& stats);
+inline std::vector<Sample> window_samples(const BoxField& box, const FeatureConfig& features,
+                                          double cold_water_temperature, RegimeStats& stats) {
+  return window_samples(box, features, ColdWater{cold_water_temperature, nullptr}, stats);
+}
 
 // Fits mean and population std per feature; a constant feature keeps std 1.
 Standardization fit_standardization(const std::vector<Sample>& samples);

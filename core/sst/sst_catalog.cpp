@@ -28,7 +28,7 @@ std::string normalized(const std::string& text) {
   return out;
 }
 
-enum class Axis { none, lat, lon, time };
+enum class Axis { none, lat, lon, time, depth };
 
 Axis classify_coordinate(const NcFile& file, int varid) {
   const std::string units = normalized(file.text_attribute(varid, "units").value_or(""));
@@ -42,6 +42,9 @@ Axis classify_coordinate(const NcFile& file, int varid) {
   if (in(units, lat_units) || standard_name == "latitude" || axis == "y") return Axis::lat;
   if (in(units, lon_units) || standard_name == "longitude" || axis == "x") return Axis::lon;
   if (units.find("since") != std::string::npos || standard_name == "time" || axis == "t") return Axis::time;
+  static const std::vector<std::string> metres = {"m", "meter", "meters", "metre", "metres"};
+  const bool vertical = axis == "z" || file.text_attribute(varid, "positive").has_value();
+  if (standard_name == "depth" || (in(units, metres) && vertical)) return Axis::depth;
   return Axis::none;
 }
 
@@ -65,7 +68,7 @@ bool is_sst_standard_name(const std::string& name) {
          name == "sea_surface_subskin_temperature" || name == "sea_surface_skin_temperature";
 }
 
-int find_sst_variable(const NcFile& file, const std::string& requested) {
+int find_sst_variable(const NcFile& file, const std::string& requested, const std::string& key) {
   std::vector<std::string> candidates;
   for (const auto& name : file.variable_names()) {
     const int varid = *file.find_variable(name);
@@ -73,7 +76,7 @@ int find_sst_variable(const NcFile& file, const std::string& requested) {
   }
   if (!requested.empty()) {
     if (auto id = file.find_variable(requested)) return *id;
-    throw InputError(file.path() + ": data.sst.variable: no variable '" + requested +
+    throw InputError(file.path() + ": " + key + ".variable: no variable '" + requested +
                      "' (candidates: " + join(candidates, ", ") + ")");
   }
   for (const auto& name : candidates) {
@@ -84,7 +87,7 @@ int find_sst_variable(const NcFile& file, const std::string& requested) {
     if (auto id = file.find_variable(name)) return *id;
   }
   throw InputError(file.path() + ": no SST variable found by standard_name or name (candidates: " +
-                   join(candidates, ", ") + "); set data.sst.variable");
+                   join(candidates, ", ") + "); set " + key + ".variable");
 }
 
 // Coordinate variable of a dimension: the 1-D variable of the same name.
@@ -137,12 +140,32 @@ struct FileContents {
   std::vector<double> lat, lon;
 };
 
-FileContents read_file_structure(const std::string& path, const std::string& requested_variable) {
+// The two levels of a positive-down depth axis around `depth` and the deeper one's weight.
+void select_depth(const std::string& path, const std::string& key, const std::vector<double>& levels, double depth,
+                  SstVariableLayout& layout) {
+  const auto [lo, hi] = std::minmax_element(levels.begin(), levels.end());
+  if (levels.empty() || depth < *lo || depth > *hi) {
+    throw InputError(
+        key + ".depth: " + format_double(depth) + " m is outside the depth axis of " + path +
+        (levels.empty() ? std::string() : " (" + format_double(*lo) + " to " + format_double(*hi) + " m)"));
+  }
+  std::size_t upper = static_cast<std::size_t>(lo - levels.begin());
+  std::size_t lower = static_cast<std::size_t>(hi - levels.begin());
+  for (std::size_t k = 0; k < levels.size(); ++k) {
+    if (levels[k] <= depth && levels[k] > levels[upper]) upper = k;
+    if (levels[k] >= depth && levels[k] < levels[lower]) lower = k;
+  }
+  layout.depth_upper = upper;
+  layout.depth_lower = lower;
+  layout.depth_weight = lower == upper ? 0.0 : (depth - levels[upper]) / (levels[lower] - levels[upper]);
+}
+
+FileContents read_file_structure(const std::string& path, const FieldSource& source) {
   NcFile file(path);
   FileContents out;
   out.file.path = path;
   SstVariableLayout& layout = out.file.layout;
-  const int varid = find_sst_variable(file, requested_variable);
+  const int varid = find_sst_variable(file, source.variable, source.key);
   layout.name = file.variable_name(varid);
   const auto dims = file.variable_dimensions(varid);
   std::vector<NcDimension> unknown_dims;  // neither lat, lon nor time, and longer than 1
@@ -160,6 +183,13 @@ FileContents read_file_structure(const std::string& path, const std::string& req
     } else if (axis == Axis::time && layout.time_dim < 0) {
       layout.time_dim = position;
       out.file.dates = decode_times(file, *coord);
+    } else if (axis == Axis::depth && source.depth && layout.depth_dim < 0) {
+      layout.depth_dim = position;
+      std::vector<double> levels = file.read_all_doubles(*coord, kMaxAxisLength);
+      if (file.text_attribute(*coord, "positive").value_or("down") == "up") {
+        for (double& z : levels) z = -z;  // heights above the surface
+      }
+      select_depth(path, source.key, levels, *source.depth, layout);
     } else if (dims[i].length != 1) {
       unknown_dims.push_back(dims[i]);
     }
@@ -171,6 +201,10 @@ FileContents read_file_structure(const std::string& path, const std::string& req
   if (layout.lon_dim < 0) {
     throw InputError(path + ": no longitude coordinate for " + layout.name +
                      " (looked for units degrees_east, standard_name longitude, axis X)");
+  }
+  if (source.depth && layout.depth_dim < 0) {
+    throw InputError(path + ": variable " + layout.name + " has no depth axis (" + source.key +
+                     ".depth needs a coordinate with units m and positive = down, or standard_name depth)");
   }
   if (!unknown_dims.empty()) {
     throw InputError(path + ": dimension '" + unknown_dims[0].name + "' of " + layout.name + " (length " +
@@ -218,7 +252,8 @@ FileContents read_file_structure(const std::string& path, const std::string& req
     }
   }
   layout.valid_range_packed = range_type == NC_NAT || range_type == data_type;
-  layout.celsius_offset = celsius_offset_for(path, layout.name, file.text_attribute(varid, "units").value_or(""));
+  layout.celsius_offset =
+      celsius_offset_for(path, layout.name, file.text_attribute(varid, "units").value_or(source.fallback_units));
   return out;
 }
 
@@ -232,7 +267,7 @@ bool same_axis(const std::vector<double>& a, const std::vector<double>& b) {
 
 }  // namespace
 
-std::vector<std::string> expand_sst_files(const std::string& files) {
+std::vector<std::string> expand_sst_files(const std::string& files, const std::string& key) {
   std::vector<std::string> out;
   std::error_code ec;
   if (files.find_first_of("*?[") != std::string::npos) {
@@ -241,28 +276,28 @@ std::vector<std::string> expand_sst_files(const std::string& files) {
       for (std::size_t i = 0; i < matches.gl_pathc; ++i) out.emplace_back(matches.gl_pathv[i]);
     }
     globfree(&matches);
-    if (out.empty()) throw InputError("data.sst.files: no file matches '" + files + "'");
+    if (out.empty()) throw InputError(key + ".files: no file matches '" + files + "'");
   } else if (fs::is_directory(files, ec)) {
     for (const auto& entry : fs::directory_iterator(files)) {
       const std::string ext = entry.path().extension().string();
       if (entry.is_regular_file() && (ext == ".nc" || ext == ".cdf" || ext == ".nc4"))
         out.push_back(entry.path().string());
     }
-    if (out.empty()) throw InputError("data.sst.files: directory '" + files + "' holds no *.nc or *.cdf file");
+    if (out.empty()) throw InputError(key + ".files: directory '" + files + "' holds no *.nc or *.cdf file");
   } else if (fs::exists(files, ec)) {
     out.push_back(files);
   } else {
-    throw InputError(files + ": no such file (data.sst.files)");
+    throw InputError(files + ": no such file (" + key + ".files)");
   }
   std::sort(out.begin(), out.end());
   return out;
 }
 
-SstCatalog open_sst_catalog(const SstSourceConfig& config) {
+SstCatalog open_field_catalog(const FieldSource& source) {
   SstCatalog catalog;
-  const auto paths = expand_sst_files(config.files);
+  const auto paths = expand_sst_files(source.files, source.key);
   for (const auto& path : paths) {
-    FileContents contents = read_file_structure(path, config.variable);
+    FileContents contents = read_file_structure(path, source);
     if (catalog.files.empty()) {
       catalog.lat = std::move(contents.lat);
       catalog.lon = std::move(contents.lon);
@@ -277,12 +312,13 @@ SstCatalog open_sst_catalog(const SstSourceConfig& config) {
     spdlog::debug("read {}: variable {}, {} time steps", path, contents.file.layout.name, contents.file.dates.size());
     catalog.files.push_back(std::move(contents.file));
   }
-  if (catalog.steps.empty()) throw InputError(config.files + ": the SST files hold no time step");
+  if (catalog.steps.empty()) throw InputError(source.files + ": the " + source.key + " files hold no time step");
   std::stable_sort(catalog.steps.begin(), catalog.steps.end(),
                    [](const SstTimeStep& a, const SstTimeStep& b) { return a.date < b.date; });
-  spdlog::info("SST: {} file(s), variable {}, grid {} lat x {} lon, {} time steps ({} .. {})", catalog.files.size(),
-               catalog.files.front().layout.name, catalog.lat.size(), catalog.lon.size(), catalog.steps.size(),
-               to_iso(catalog.steps.front().date), to_iso(catalog.steps.back().date));
+  const std::string what = source.depth ? "deep water at " + format_double(*source.depth) + " m" : "SST";
+  spdlog::info("{}: {} file(s), variable {}, grid {} lat x {} lon, {} time steps ({} .. {})", what,
+               catalog.files.size(), catalog.files.front().layout.name, catalog.lat.size(), catalog.lon.size(),
+               catalog.steps.size(), to_iso(catalog.steps.front().date), to_iso(catalog.steps.back().date));
   return catalog;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // What the SST files hold, read once: the files in time order, the variable, its grid and
 // every time step's date. Field values are read later, box by box (box_reader.hpp).
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,10 @@ struct SstVariableLayout {
   double valid_min = -1e300, valid_max = 1e300;  // in the units they are compared in
   bool valid_range_packed = true;                // CF: packed when typed like the data
   double celsius_offset = 0.0;                   // -273.15 for Kelvin data
+  // A 4-D field read at one depth: the two levels around it and the weight of the deeper one.
+  int depth_dim = -1;
+  std::size_t depth_upper = 0, depth_lower = 0;
+  double depth_weight = 0.0;
 };
 
 struct SstFile {
@@ -40,10 +45,24 @@ struct SstCatalog {
   std::vector<SstTimeStep> steps;  // ordered by date, then file name
 };
 
-// Expands `files` (path, glob or directory) to the file list, sorted by name.
-std::vector<std::string> expand_sst_files(const std::string& files);
+// A gridded field to read: the SST, or the deep water's temperature at one depth (a 4-D
+// TIME × depth × lat × lon variable, read by linear interpolation between depth levels).
+struct FieldSource {
+  std::string files;
+  std::string variable;          // empty: auto-detect an SST variable
+  std::string key = "data.sst";  // the config section the source comes from, for messages
+  std::optional<double> depth;   // metres below the surface (a positive-down depth axis)
+  std::string fallback_units;    // the variable's units when it has no units attribute ("": warn, assume °C)
+};
+
+// Expands `files` (path, glob or directory) to the file list, sorted by name; `key` names
+// the config section in errors.
+std::vector<std::string> expand_sst_files(const std::string& files, const std::string& key = "data.sst");
 
 // Opens every file, finds the variable and coordinates, decodes time. Throws InputError.
-SstCatalog open_sst_catalog(const SstSourceConfig& config);
+SstCatalog open_field_catalog(const FieldSource& source);
+inline SstCatalog open_sst_catalog(const SstSourceConfig& config) {
+  return open_field_catalog({config.files, config.variable, "data.sst", std::nullopt, ""});
+}
 
 }  // namespace otec

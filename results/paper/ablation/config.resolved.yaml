@@ -4,6 +4,11 @@ data:
     files: "/usr/share/ferret-vis/data/coads_climatology.cdf"
     variable: "SST"
   cold_water_temperature: 4.5
+  cold_water:
+    files: "/usr/share/ferret-vis/data/ocean_atlas_subset.nc"
+    variable: "TEMP"
+    depth: 1000
+    units: "degC"
 features:
   window:
     lat_cells: 3
@@ -59,8 +64,28 @@ regimes:
       flow_penalty: 0.7
       pressure_penalty: 0.7
 env:
+  plant: "paper"
   action_map: "affine"
   pumping_loss: 0.1
+plant:
+  warm_flow_max: 1
+  cold_flow_max: 0.7
+  warm_pipe_length: 50
+  warm_pipe_diameter: 0.6
+  warm_static_head: 1
+  cold_pipe_length: 2000
+  cold_pipe_diameter: 0.5
+  cold_static_head: 3
+  friction_factor: 0.015
+  turbine_efficiency: 0.75
+  pump_efficiency: 0.8
+  flash_effectiveness: 0.9
+  condenser_effectiveness: 0.9
+  vacuum_loss: 0.03
+  density: 1025
+  specific_heat: 4
+  gravity: 9.81
+  reward_scale_kw: 100
 network:
   hidden: [256, 256]
   activation: "relu"

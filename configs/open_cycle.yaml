@@ -1,0 +1,34 @@
+# The paper's experiment (configs/paper.yaml: regimes, penalties α and β, PPO and PPO+EWC at
+# λ = 5000) on the physical open-cycle plant of DESIGN §9: kW from the window's SST and the
+# World Ocean Atlas's 1000 m temperature under it (data.cold_water's defaults), reward
+# P_net / 100 kW − α f − β p. scripts/reproduce_open_cycle.sh runs it into results/open_cycle/.
+name: open_cycle
+data:
+  sst: {files: /usr/share/ferret-vis/data/coads_climatology.cdf, variable: SST}
+  cold_water_temperature: 4.5
+features:
+  window: {lat_cells: 3, lon_cells: 3, time_steps: 1, lat_stride: 1, lon_stride: 1, time_stride: 1}
+  min_valid_fraction: 0.5
+  standardize: per_regime
+  delta_t_scale: 40.0
+split: {train_fraction: 0.8}
+env: {plant: open_cycle}
+ewc: {lambda: 5000}  # the paper's λ (Table II); the swept default of ppo_ewc is 30
+regimes:
+  - name: T1
+    description: High-temperature stable (dry-season peak)
+    region: {lat: [-10, 10], lon: [90, 150]}
+    reward: {flow_penalty: 0.0, pressure_penalty: 0.0}
+  - name: T2
+    description: Moderate, transitional (Hawaii, an OTEC site)
+    region: {lat: [5, 25], lon: [-165, -145]}
+    reward: {flow_penalty: 0.5, pressure_penalty: 0.0}
+  - name: T3
+    description: Low-temperature variable (upwelling)
+    region: {lat: [-5, 5], lon: [-110, -80]}
+    months: [8, 9, 10]
+    reward: {flow_penalty: 0.0, pressure_penalty: 0.5}
+  - name: T4
+    description: Mixed / inter-annual shift
+    region: {lat: [-5, 5], lon: [-110, -80]}
+    reward: {flow_penalty: 0.7, pressure_penalty: 0.7}

@@ -1,0 +1,56 @@
+#pragma once
+// The open-cycle (Claude) OTEC plant of DESIGN §9: warm surface water flashes to steam in a
+// vacuum chamber, the steam drives a low-pressure turbine and condenses on cold deep water
+// (direct contact), pumps lift both flows. Kilowatts and fresh water from the warm and cold
+// water temperatures and three controls.
+#include <optional>
+#include <string>
+#include <utility>
+
+#include "core/env/plant_config.hpp"
+#include "core/sst/regime_config.hpp"
+
+namespace otec {
+
+// The controls, each in [0, 1].
+struct PlantControls {
+  double warm_flow = 0.0;    // f: warm-water flow fraction
+  double flash_depth = 0.0;  // p: flash drop as a fraction of ΔT
+  double cold_flow = 0.0;    // q: cold-water flow fraction
+};
+
+// One operating point with every intermediate, SI units but power in kW.
+struct PlantState {
+  double warm_flow_m3s = 0.0;           // Q_w
+  double cold_flow_m3s = 0.0;           // Q_c
+  double flash_temperature = 0.0;       // T_e, °C
+  double latent_heat = 0.0;             // h_fg(T_e), kJ/kg
+  double steam_kg_s = 0.0;              // ṁ_s
+  double condensing_temperature = 0.0;  // T_k, °C
+  double enthalpy_drop = 0.0;           // Δh, kJ/kg
+  double gross_kw = 0.0;                // P_g
+  double pumping_kw = 0.0;              // P_pump
+  double net_kw = 0.0;                  // P_net
+  double fresh_water_m3_per_day = 0.0;  // the condensate: ṁ_s while the turbine has a drop, else 0
+};
+
+// h_fg(T) = 2501 − 2.361·T kJ/kg.
+inline double latent_heat(double celsius) { return 2501.0 - 2.361 * celsius; }
+// Saturation pressure of water, kPa (Magnus form), for reports.
+double saturation_pressure_kpa(double celsius);
+// k = (f_D L/D + 1.5) / (2 g A²): the pipe's head loss per (m³/s)², s²/m⁵.
+double pipe_loss_coefficient(double length, double diameter, double friction_factor, double gravity);
+
+// The plant at warm water T_w and cold water T_c (°C) under controls u.
+PlantState evaluate_plant(const PlantConfig& plant, double warm, double cold, const PlantControls& u);
+
+// r = P_net / reward_scale_kw − α f − β p (the regime's penalties, as in Eq. 5–6).
+inline double plant_reward(const PlantConfig& plant, const PlantState& state, const PlantControls& u,
+                           const RewardConfig& w) {
+  return state.net_kw / plant.reward_scale_kw - w.flow_penalty * u.warm_flow - w.pressure_penalty * u.flash_depth;
+}
+
+// The first plant.* value outside its range, as (key, what is wrong); nullopt when all are fine.
+std::optional<std::pair<std::string, std::string>> plant_problem(const PlantConfig& plant);
+
+}  // namespace otec

@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# The paper's protocol on the physical open-cycle plant (DESIGN §9): configs/open_cycle.yaml's
+# regimes with the World Ocean Atlas's deep water under them (Table III with T_c, ΔT and the
+# oracle's kW), PPO vs PPO+EWC over T1→T4 for seeds 42–46, plant.csv (net, gross and pumping
+# kW and fresh water per evaluation), report.md with the plant table, and the figures, into
+# results/open_cycle/. Extra arguments go to `otec-crl train`.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/setup.sh
+out=results/open_cycle
+start=$(date +%s%N)
+build/otec-crl -q regimes configs/open_cycle.yaml
+build/otec-crl train configs/open_cycle.yaml --out "$out" --force "$@"
+build/otec-crl report "$out"
+/usr/bin/python3 scripts/plot.py "$out"
+tenths=$((($(date +%s%N) - start) / 100000000))
+echo "reproduced $out in $((tenths / 10)).$((tenths % 10)) s after the build; see $out/report.md"

@@ -1,0 +1,107 @@
+// The open-cycle plant from the command line: regimes with the deep water and the oracle's
+// kW, plant.csv from train, eval and merge, interrupt → --resume to the same bytes, bad
+// plant and cold-water keys as one-line errors.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <set>
+
+#include "tests/cli_runner.hpp"
+#include "tests/synthetic_netcdf.hpp"
+
+using otec::test::lines;
+using otec::test::run_cli;
+using otec::test::slurp;
+using otec::test::TempDir;
+
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kSmoke = std::string(OTEC_SOURCE_DIR) + "/configs/smoke.yaml";
+const std::string kOpenCycle = " --set env.plant=open_cycle ";
+
+}  // namespace
+
+TEST_CASE("regimes on the open-cycle plant: deep water from the World Ocean Atlas and the oracle's kW",
+          "[cli][plant]") {
+  TempDir dir;
+  const auto r = run_cli("regimes " + kSmoke + kOpenCycle + "--out " + dir.file("reg"));
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  CHECK(r.out.find("T_c °C") != std::string::npos);
+  CHECK(r.out.find("oracle kW") != std::string::npos);
+  CHECK(r.err.find("deep water at 1000 m: 1 file(s), variable TEMP") != std::string::npos);
+  const auto rows = lines(slurp(dir.path() / "reg/regimes.csv"));
+  CHECK(rows.front().find(",windows_no_deep_water,t_cold_mean,delta_t_mean,oracle_net_kw") != std::string::npos);
+  // The paper's plant keeps its columns.
+  const auto paper = run_cli("-q regimes " + kSmoke + " --out " + dir.file("paper"));
+  REQUIRE(paper.status == 0);
+  CHECK(lines(slurp(dir.path() / "paper/regimes.csv")).front() ==
+        "regime,description,n_train,n_eval,mu_sst,sigma_sst,min_sst,max_sst,dt_hat_mean,oracle_train,oracle_eval,"
+        "random_eval");
+}
+
+TEST_CASE("train on the open-cycle plant writes plant.csv, and eval, merge and --resume reproduce it", "[cli][plant]") {
+  TempDir dir;
+  const std::string flags = kOpenCycle + "--seeds 1,2 --set experiment.timesteps_per_task=1024 ";
+  const auto whole = run_cli("-q train " + kSmoke + flags + "--out " + dir.file("whole"));
+  INFO(whole.err);
+  REQUIRE(whole.status == 0);
+  const auto plant = lines(slurp(dir.path() / "whole/plant.csv"));
+  REQUIRE(!plant.empty());
+  CHECK(plant.front() ==
+        "method,lambda,seed,trained_through,task,net_kw,gross_kw,pumping_kw,fresh_water_m3_per_day,oracle_net_kw");
+  CHECK(plant.size() == 1 + 4 * 4 * 4);  // (PPO, PPO+EWC) × 2 seeds × 4 tasks × 4 regimes
+  CHECK(fs::exists(dir.path() / "whole/plant.csv"));
+  CHECK(run_cli("-q report " + dir.file("whole") + " --table 9").out.find("| PPO | T1 |") != std::string::npos);
+
+  SECTION("merge of two shards gives the same plant.csv") {
+    REQUIRE(run_cli("-q train " + kSmoke + flags + "--shard 1/2 --out " + dir.file("s1")).status == 0);
+    REQUIRE(run_cli("-q train " + kSmoke + flags + "--shard 2/2 --out " + dir.file("s2")).status == 0);
+    REQUIRE(run_cli("-q merge " + dir.file("m") + " " + dir.file("s1") + " " + dir.file("s2")).status == 0);
+    for (const char* file : {"plant.csv", "rewards.csv", "regimes.csv", "summary.csv"}) {
+      INFO(file);
+      CHECK(slurp(dir.path() / "m" / file) == slurp(dir.path() / "whole" / file));
+    }
+  }
+  SECTION("eval of the final checkpoints reproduces the final rows of plant.csv") {
+    REQUIRE(run_cli("-q eval --checkpoints " + dir.file("whole/checkpoints") + " --out " + dir.file("ev")).status == 0);
+    std::set<std::string> final_rows, evaluated;
+    for (const auto& row : plant) {
+      if (row.find(",T4,T") != std::string::npos) final_rows.insert(row);  // trained through T4
+    }
+    const auto ev = lines(slurp(dir.path() / "ev/plant.csv"));
+    evaluated.insert(ev.begin() + 1, ev.end());
+    CHECK(evaluated == final_rows);
+  }
+  SECTION("interrupted after the first task and resumed: the same bytes") {
+    const std::string slow = flags + "--set experiment.timesteps_per_task=12000 --set network.hidden=[32,32] ";
+    REQUIRE(run_cli("-q train " + kSmoke + slow + "--out " + dir.file("ref")).status == 0);
+    const std::string cut = dir.file("cut");
+    const auto first = otec::test::interrupt_when("-q train " + kSmoke + slow + "--out " + cut,
+                                                  cut + "/.checkpoints.partial/ppo_l0_s1/after_T1.nc", "INT");
+    REQUIRE(first.status == 130);
+    const auto last = run_cli("-q train " + kSmoke + slow + "--out " + cut + " --resume");
+    INFO(last.err);
+    REQUIRE(last.status == 0);
+    for (const char* file : {"plant.csv", "rewards.csv", "learning_curves.csv", "summary.csv"}) {
+      INFO(file);
+      CHECK(slurp(fs::path(cut) / file) == slurp(dir.path() / "ref" / file));
+    }
+  }
+}
+
+TEST_CASE("bad plant and cold-water values are one-line status-2 errors naming the key", "[cli][plant][config]") {
+  TempDir dir;
+  otec::test::expect_input_error(
+      run_cli("-q train " + kSmoke + kOpenCycle + "--set plant.pump_efficiency=1.5 --out " + dir.file("a")),
+      "plant.pump_efficiency: must be in (0, 1], got 1.5");
+  otec::test::expect_input_error(
+      run_cli("-q train " + kSmoke + kOpenCycle + "--set plant.cold_flow_max=0 --out " + dir.file("b")),
+      "plant.cold_flow_max: must be > 0");
+  otec::test::expect_input_error(
+      run_cli("-q train " + kSmoke + kOpenCycle + "--set data.cold_water.depth=3000 --out " + dir.file("c")),
+      "data.cold_water.depth: 3000 m is outside the depth axis");
+  otec::test::expect_input_error(run_cli("-q regimes " + kSmoke + kOpenCycle + "--set data.cold_water.variable=SALT"),
+                                 "data.cold_water.variable: no variable 'SALT'");
+  CHECK_FALSE(fs::exists(dir.path() / "a"));
+}

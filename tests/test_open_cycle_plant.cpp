@@ -1,0 +1,188 @@
+// The open-cycle plant of DESIGN §9: one operating point computed by hand, the invariants, the
+// sanity table, and the oracle's optimiser against a fine grid.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "core/env/plant_reference.hpp"
+
+using namespace otec;
+
+namespace {
+
+// The best point of an n³ grid over the box centre ± half (clipped to [0, 1]³).
+PlantOptimum grid_best(const PlantConfig& plant, double warm, double cold, const RewardConfig& w, int n,
+                       PlantControls centre = {0.5, 0.5, 0.5}, double half = 0.5) {
+  PlantOptimum best{{}, -1e300};
+  const auto at = [&](double c, int i) { return std::clamp(c - half + 2.0 * half * i / (n - 1.0), 0.0, 1.0); };
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      for (int k = 0; k < n; ++k) {
+        const PlantControls u{at(centre.warm_flow, i), at(centre.flash_depth, j), at(centre.cold_flow, k)};
+        const double r = plant_reward(plant, evaluate_plant(plant, warm, cold, u), u, w);
+        if (r > best.reward) best = {u, r};
+      }
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+TEST_CASE("the plant at one operating point, every intermediate by hand", "[plant]") {
+  // T_w 20 °C, T_c 4.5 °C, u = (0.68, 0.15, 0.40): Q_w = 0.68, Q_c = 0.28 m³/s.
+  const PlantConfig plant;
+  const PlantState s = evaluate_plant(plant, 20.0, 4.5, {0.68, 0.15, 0.40});
+  CHECK(s.warm_flow_m3s == Approx(0.68));
+  CHECK(s.cold_flow_m3s == Approx(0.28));
+  CHECK(s.flash_temperature == Approx(17.675));              // 20 − 0.15 · 15.5
+  CHECK(s.latent_heat == Approx(2459.269325));               // 2501 − 2.361 · 17.675
+  CHECK(s.steam_kg_s == Approx(2.3722045978));               // 0.9 · 1025 · 0.68 · 4 · 2.325 / 2459.27
+  CHECK(s.condensing_temperature == Approx(10.1464285714));  // 4.5 + ṁ_s h_fg / (0.9 · 1025 · 0.28 · 4)
+  CHECK(s.enthalpy_drop == Approx(63.6629752441));           // h_fg · (T_e − T_k) / (T_e + 273.15)
+  CHECK(s.gross_kw == Approx(113.2662019378));               // 0.75 · ṁ_s · Δh
+  // k_w = (0.015 · 50/0.6 + 1.5)/(2 g A_w²) = 1.75327, k_c = (0.015 · 2000/0.5 + 1.5)/(2 g A_c²) = 81.3048.
+  CHECK(pipe_loss_coefficient(50, 0.6, 0.015, 9.81) == Approx(1.7532705039));
+  CHECK(pipe_loss_coefficient(2000, 0.5, 0.015, 9.81) == Approx(81.3048274855));
+  CHECK(s.pumping_kw == Approx(48.4674101227));  // ρ g [Q_w(1 + k_w Q_w²) + Q_c(3 + k_c Q_c²)] / 0.8 / 1000
+  CHECK(s.net_kw == Approx(61.4008057570));      // 0.97 · P_g − P_pump
+  CHECK(s.fresh_water_m3_per_day == Approx(204.9584772501));
+  // Magnus: 0.61094 exp(17.625 · 20 / 263.04) = 2.3334 kPa; the steam tables' 2.339 kPa to 0.3 %.
+  CHECK(saturation_pressure_kpa(20.0) == Approx(2.3334406).epsilon(1e-6));
+  CHECK(saturation_pressure_kpa(20.0) == Approx(2.339).epsilon(3e-3));
+  // r = P_net / 100 − α f − β p.
+  CHECK(plant_reward(plant, s, {0.68, 0.15, 0.40}, {0.5, 0.25}) == Approx(0.614008057570 - 0.34 - 0.0375));
+}
+
+TEST_CASE("the plant's invariants", "[plant]") {
+  const PlantConfig plant;
+  SECTION("gross power never above the Carnot bound of the flash and condensing temperatures") {
+    for (double warm : {18.0, 24.0, 30.0}) {
+      for (double f : {0.1, 0.5, 1.0}) {
+        for (double p : {0.05, 0.3, 0.9}) {
+          for (double q : {0.05, 0.5, 1.0}) {
+            const PlantState s = evaluate_plant(plant, warm, 4.5, {f, p, q});
+            const double carnot = 1.0 - (s.condensing_temperature + 273.15) / (s.flash_temperature + 273.15);
+            CHECK(s.gross_kw <= std::max(carnot, 0.0) * s.steam_kg_s * s.latent_heat + 1e-9);
+            CHECK(s.gross_kw <= (1.0 - (4.5 + 273.15) / (warm + 273.15)) * s.steam_kg_s * s.latent_heat);
+            CHECK(s.gross_kw >= 0.0);
+          }
+        }
+      }
+    }
+  }
+  SECTION("zero flows give zero net power; no cold flow gives no gross") {
+    CHECK(evaluate_plant(plant, 26.0, 4.5, {0.0, 0.4, 0.0}).net_kw == 0.0);
+    const PlantState dry = evaluate_plant(plant, 26.0, 4.5, {0.8, 0.2, 0.0});
+    CHECK(dry.gross_kw == 0.0);
+    CHECK(dry.net_kw < 0.0);                   // the warm pump still runs
+    CHECK(dry.fresh_water_m3_per_day == 0.0);  // and no steam reaches a condenser
+  }
+  SECTION("the optimum net power rises with ΔT") {
+    double previous = -1.0;
+    for (double warm = 16.0; warm <= 30.0; warm += 1.0) {
+      const double best = optimal_plant_controls(plant, warm, 4.5, {}).reward;
+      CHECK(best > previous);
+      previous = best;
+    }
+  }
+  SECTION("pumping grows as Q³ at large flow") {
+    PlantConfig big = plant;
+    big.warm_flow_max = 40.0;
+    const double full = evaluate_plant(big, 26.0, 4.5, {1.0, 0.0, 0.0}).pumping_kw;
+    const double half = evaluate_plant(big, 26.0, 4.5, {0.5, 0.0, 0.0}).pumping_kw;
+    CHECK(full / half == Approx(8.0).epsilon(0.01));
+  }
+  SECTION("the steam fraction of the warm flow is ε_f c_p (T_w − T_e) / h_fg") {
+    const PlantState s = evaluate_plant(plant, 26.0, 4.5, {0.7, 0.15, 0.5});
+    const double fraction = s.steam_kg_s / (plant.density * s.warm_flow_m3s);
+    CHECK(fraction == Approx(0.9 * 4.0 * (26.0 - s.flash_temperature) / s.latent_heat));
+    CHECK(fraction == Approx(0.005).epsilon(0.2));  // about 0.5 % of the warm water flashes
+  }
+  SECTION("warm water no warmer than the deep water makes no steam") {
+    CHECK(evaluate_plant(plant, 4.0, 4.5, {1.0, 0.5, 1.0}).steam_kg_s == 0.0);
+  }
+}
+
+TEST_CASE("DESIGN §9's sanity table to 1 %", "[plant]") {
+  const PlantConfig plant;
+  struct Row {
+    double warm, net, gross, pumping_share;
+  };
+  for (const Row& row : {Row{20, 61, 113, 0.43}, Row{24, 134, 233, 0.39}, Row{28, 242, 391, 0.35}}) {
+    INFO("T_w = " << row.warm);
+    // As DESIGN computed it: the best point of a 41³ grid.
+    const PlantOptimum grid = grid_best(plant, row.warm, 4.5, {}, 41);
+    const PlantState s = evaluate_plant(plant, row.warm, 4.5, grid.controls);
+    CHECK(s.net_kw == Approx(row.net).epsilon(0.01));
+    CHECK(s.gross_kw == Approx(row.gross).epsilon(0.01));
+    CHECK(s.pumping_kw / s.gross_kw == Approx(row.pumping_share).margin(0.01));
+    // The optimum flash takes about 15 % of ΔT.
+    CHECK(grid.controls.flash_depth == Approx(0.15).margin(0.02));
+    if (row.warm == 20) {
+      CHECK(grid.controls.warm_flow == Approx(0.68).margin(0.01));
+      CHECK(grid.controls.cold_flow == Approx(0.40).margin(0.01));
+    }
+    if (row.warm == 28) CHECK(grid.controls.warm_flow == 1.0);
+    // The oracle's optimiser finds at least as much net power, within 1 % of the table.
+    const PlantOptimum best = optimal_plant_controls(plant, row.warm, 4.5, {});
+    CHECK(best.reward >= grid.reward);
+    CHECK(evaluate_plant(plant, row.warm, 4.5, best.controls).net_kw == Approx(row.net).epsilon(0.01));
+  }
+  // Fixed design controls (1, 0.25, 1) lose money below T_w ≈ 26 and earn above.
+  CHECK(evaluate_plant(plant, 25.0, 4.5, {1.0, 0.25, 1.0}).net_kw < 0.0);
+  CHECK(evaluate_plant(plant, 27.0, 4.5, {1.0, 0.25, 1.0}).net_kw > 0.0);
+}
+
+TEST_CASE("the oracle's optimiser: no 201³ grid point is better, none of a 1e-4-spaced grid around it by 1e-6",
+          "[plant][oracle]") {
+  const PlantConfig plant;
+  for (const auto& [warm, penalties] : {std::pair{20.0, RewardConfig{}}, std::pair{27.0, RewardConfig{0.5, 0.0}},
+                                        std::pair{23.0, RewardConfig{0.0, 0.5}},
+                                        std::pair{25.0, RewardConfig{0.7, 0.7}}, std::pair{12.0, RewardConfig{}}}) {
+    INFO("T_w = " << warm << ", α = " << penalties.flow_penalty << ", β = " << penalties.pressure_penalty);
+    const PlantOptimum best = optimal_plant_controls(plant, warm, 4.5, penalties);
+    // No other basin: the whole box on a 201³ grid has no better point.
+    CHECK(best.reward >= grid_best(plant, warm, 4.5, penalties, 201).reward - 1e-12);
+    // No better point nearby: a grid of spacing 1e-4 around the optimum finds at most 1e-6 more,
+    // so the optimum is within 1e-4 of the true one.
+    CHECK(grid_best(plant, warm, 4.5, penalties, 41, best.controls, 0.002).reward <= best.reward + 1e-6);
+    CHECK(best.reward ==
+          Approx(plant_reward(plant, evaluate_plant(plant, warm, 4.5, best.controls), best.controls, penalties)));
+  }
+}
+
+TEST_CASE("the random reference: Gauss–Legendre against a fine midpoint rule", "[plant][oracle]") {
+  const PlantConfig plant;
+  for (double warm : {20.0, 28.0}) {
+    const RewardConfig w{0.5, 0.5};
+    const int n = 200;
+    double sum = 0.0;
+    for (int i = 0; i < n; ++i) {
+      for (int j = 0; j < n; ++j) {
+        for (int k = 0; k < n; ++k) {
+          const PlantControls u{(i + 0.5) / n, (j + 0.5) / n, (k + 0.5) / n};
+          sum += plant_reward(plant, evaluate_plant(plant, warm, 4.5, u), u, w);
+        }
+      }
+    }
+    CHECK(mean_random_plant_reward(plant, warm, 4.5, w) == Approx(sum / (n * n * n)).margin(2e-4));
+  }
+}
+
+TEST_CASE("plant values outside their range are named by key", "[plant][config]") {
+  PlantConfig plant;
+  CHECK_FALSE(plant_problem(plant).has_value());
+  plant.pump_efficiency = 1.2;
+  REQUIRE(plant_problem(plant).has_value());
+  CHECK(plant_problem(plant)->first == "pump_efficiency");
+  CHECK(plant_problem(plant)->second == "must be in (0, 1], got 1.2");
+  plant = {};
+  plant.cold_pipe_diameter = 0.0;
+  CHECK(plant_problem(plant)->first == "cold_pipe_diameter");
+  plant = {};
+  plant.vacuum_loss = 1.0;
+  CHECK(plant_problem(plant)->first == "vacuum_loss");
+  plant = {};
+  plant.warm_flow_max = std::nan("");
+  CHECK(plant_problem(plant)->first == "warm_flow_max");
+}
