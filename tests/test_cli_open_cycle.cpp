@@ -10,6 +10,7 @@
 
 using otec::test::lines;
 using otec::test::run_cli;
+using otec::test::run_shell;
 using otec::test::slurp;
 using otec::test::TempDir;
 
@@ -104,4 +105,38 @@ TEST_CASE("bad plant and cold-water values are one-line status-2 errors naming t
   otec::test::expect_input_error(run_cli("-q regimes " + kSmoke + kOpenCycle + "--set data.cold_water.variable=SALT"),
                                  "data.cold_water.variable: no variable 'SALT'");
   CHECK_FALSE(fs::exists(dir.path() / "a"));
+}
+
+TEST_CASE("features.cold_water observes T_c as a fifth feature, and checkpoints record it", "[cli][plant][features]") {
+  TempDir dir;
+  const std::string flags = kOpenCycle + "--set features.cold_water=true --seeds 1 --methods ppo ";
+  const auto r = run_cli("-q train " + kSmoke + flags + "--out " + dir.file("cf"));
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  const auto dump = run_shell("ncdump -h " + dir.file("cf/checkpoints/ppo_l0_s1/after_T4.nc"));
+  CHECK(dump.out.find(":observation_size = 5") != std::string::npos);
+  CHECK(dump.out.find("standardization_cold_mean(regime)") != std::string::npos);
+  // The same run without the feature is another policy.
+  REQUIRE(run_cli("-q train " + kSmoke + kOpenCycle + "--seeds 1 --methods ppo --out " + dir.file("four")).status == 0);
+  CHECK(slurp(dir.path() / "cf/rewards.csv") != slurp(dir.path() / "four/rewards.csv"));
+  // eval reads it back on its own config, and refuses a config that observes four features.
+  const auto ev = run_cli("-q eval --checkpoints " + dir.file("cf/checkpoints") + " --out " + dir.file("ev"));
+  INFO(ev.err);
+  REQUIRE(ev.status == 0);
+  otec::test::expect_input_error(run_cli("-q eval --checkpoints " + dir.file("cf/checkpoints") + " --config " +
+                                         kSmoke + " --out " + dir.file("ev4")),
+                                 "checkpoint observes 5 features, the config 4 (features.cold_water)");
+}
+
+TEST_CASE("configs/open_cycle.yaml reproduces the committed results/open_cycle byte for byte", "[paper][cli][plant]") {
+  TempDir dir;
+  const std::string config = std::string(OTEC_SOURCE_DIR) + "/configs/open_cycle.yaml";
+  const fs::path committed = std::string(OTEC_SOURCE_DIR) + "/results/open_cycle";
+  REQUIRE(run_cli("-q train " + config + " --out " + dir.file("oc")).status == 0);
+  std::vector<std::string> files(std::begin(otec::test::kResultFiles), std::end(otec::test::kResultFiles));
+  files.emplace_back("plant.csv");
+  for (const auto& file : files) {
+    INFO((committed / file).string() << " (regenerate with scripts/reproduce_open_cycle.sh if a change is intended)");
+    CHECK(slurp(dir.path() / "oc" / file) == slurp(committed / file));
+  }
 }

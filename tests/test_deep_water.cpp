@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "core/common/errors.hpp"
+#include "core/env/otec_env.hpp"
 #include "core/sst/deep_water.hpp"
 #include "core/sst/netcdf_file.hpp"
 #include "core/sst/regime.hpp"
@@ -202,4 +203,28 @@ TEST_CASE("the World Ocean Atlas at 1000 m, against its cells read directly", "[
     CHECK(raw1000 > 3.5);  // 1000 m water of the tropical Pacific: about 4–5 °C
     CHECK(raw1000 < 5.5);
   }
+}
+
+TEST_CASE("the fifth observation row is the window's standardized T_c", "[deep_water][features]") {
+  Regime regime;
+  regime.config.name = "X";
+  for (double cold : {4.0, 5.0, 6.0}) {
+    Sample s;
+    s.raw = {26.0, 0.5, 25.0, 27.0};
+    s.cold = cold;
+    regime.train.push_back(s);
+  }
+  regime.eval = regime.train;
+  regime.standardization = fit_standardization(regime.train);
+  CHECK(regime.standardization.cold_mean == Approx(5.0));
+  CHECK(regime.standardization.cold_std == Approx(std::sqrt(2.0 / 3.0)));
+  const RegimeSplit four = make_split(regime, Split::train);
+  const RegimeSplit five = make_split(regime, Split::train, true);
+  REQUIRE(four.observations.rows() == 4);
+  REQUIRE(five.observations.rows() == 5);
+  CHECK(five.observations.topRows(4) == four.observations);
+  CHECK(five.observations(4, 0) == Approx(-1.0 / std::sqrt(2.0 / 3.0)));
+  CHECK(five.observations(4, 1) == Approx(0.0));
+  CHECK(five.cold == std::vector<double>{4.0, 5.0, 6.0});
+  CHECK(five.warm == std::vector<double>{26.0, 26.0, 26.0});
 }

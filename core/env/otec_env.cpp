@@ -5,16 +5,21 @@
 
 namespace otec {
 
-RegimeSplit make_split(const Regime& regime, Split split) {
+RegimeSplit make_split(const Regime& regime, Split split, bool cold_feature) {
   const std::vector<Sample>& samples = split == Split::train ? regime.train : regime.eval;
   RegimeSplit out;
   out.regime = regime.config.name;
   out.reward = regime.config.reward;
-  out.observations.resize(static_cast<Eigen::Index>(kFeatureCount), static_cast<Eigen::Index>(samples.size()));
+  const auto rows = static_cast<Eigen::Index>(kFeatureCount + (cold_feature ? 1 : 0));
+  out.observations.resize(rows, static_cast<Eigen::Index>(samples.size()));
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const Features z = regime.standardization.apply(samples[i].raw);
+    const auto col = static_cast<Eigen::Index>(i);
     for (std::size_t k = 0; k < kFeatureCount; ++k) {
-      out.observations(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(i)) = static_cast<float>(z[k]);
+      out.observations(static_cast<Eigen::Index>(k), col) = static_cast<float>(z[k]);
+    }
+    if (cold_feature) {
+      out.observations(rows - 1, col) = static_cast<float>(regime.standardization.apply_cold(samples[i].cold));
     }
     out.dt_hat.push_back(samples[i].dt_hat);
     out.warm.push_back(samples[i].raw[0]);

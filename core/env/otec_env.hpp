@@ -21,7 +21,7 @@ struct StepInfo {
 };
 
 struct StepResult {
-  const float* observation = nullptr;  // kFeatureCount floats; the last sample's after truncation
+  const float* observation = nullptr;  // observation_size floats; the last sample's after truncation
   double reward = 0.0;
   bool terminated = false;  // never: the plant has no terminal state
   bool truncated = false;   // end of the split's sequence
@@ -34,13 +34,14 @@ struct StepResult {
 struct RegimeSplit {
   std::string regime;
   RewardConfig reward;
-  Eigen::MatrixXf observations;  // kFeatureCount × length
+  Eigen::MatrixXf observations;  // observation_size × length
   std::vector<double> dt_hat;
   std::vector<double> warm, cold;  // °C
   Eigen::Index length() const { return observations.cols(); }
 };
 
-RegimeSplit make_split(const Regime& regime, Split split);
+// `cold_feature`: a fifth observation row, the window's standardized T_c (features.cold_water).
+RegimeSplit make_split(const Regime& regime, Split split, bool cold_feature = false);
 
 class OtecEnv {
  public:

@@ -150,6 +150,13 @@ std::string netcdf_bytes(const std::string& path, const Checkpoint& c) {
     const int v_mean =
         nc.var("standardization_mean", NC_DOUBLE, {regimes, features}, "feature means (mean, std, min, max)");
     const int v_std = nc.var("standardization_std", NC_DOUBLE, {regimes, features}, "feature standard deviations");
+    const bool cold_feature = c.observation_size > static_cast<int>(kFeatureCount);
+    const int v_cold_mean = cold_feature ? nc.var("standardization_cold_mean", NC_DOUBLE, {regimes},
+                                                  "mean of the observed deep-water T_c (features.cold_water)")
+                                         : -1;
+    const int v_cold_std = cold_feature ? nc.var("standardization_cold_std", NC_DOUBLE, {regimes},
+                                                 "standard deviation of the observed T_c")
+                                        : -1;
     const int trained = nc.dim("trained", c.rewards.size());
     const int points = nc.dim("curve_point", c.curve.size());
     const int v_rewards =
@@ -219,6 +226,12 @@ std::string netcdf_bytes(const std::string& path, const Checkpoint& c) {
     if (!c.regime_names.empty()) {
       nc.put(v_mean, mean.data());
       nc.put(v_std, std.data());
+      if (cold_feature) {
+        std::vector<double> cold_mean, cold_std;
+        for (const auto& s : c.standardization) cold_mean.push_back(s.cold_mean), cold_std.push_back(s.cold_std);
+        nc.put(v_cold_mean, cold_mean.data());
+        nc.put(v_cold_std, cold_std.data());
+      }
     }
     std::vector<double> rewards, curve_reward;
     std::vector<int> curve_task;
@@ -347,7 +360,10 @@ Checkpoint read_checkpoint(const std::filesystem::path& path) {
   c.network.hidden = in.integers("hidden");
   c.network.activation = in.text("activation");
   c.network.log_std_init = in.real("log_std_init");
-  if (c.observation_size != static_cast<int>(kFeatureCount) || c.action_size != kActionSize) {
+  // The four SST features, and T_c with features.cold_water.
+  const bool known_size = c.observation_size == static_cast<int>(kFeatureCount) ||
+                          c.observation_size == static_cast<int>(kFeatureCount) + 1;
+  if (!known_size || c.action_size != kActionSize) {
     in.fail("observation/action sizes " + std::to_string(c.observation_size) + "/" + std::to_string(c.action_size));
   }
   for (int w : c.network.hidden) {
@@ -382,12 +398,22 @@ Checkpoint read_checkpoint(const std::filesystem::path& path) {
   const std::vector<double> mean = in.doubles("standardization_mean"), std = in.doubles("standardization_std");
   if (mean.size() != c.regime_names.size() * kFeatureCount || std.size() != mean.size())
     in.fail("standardization sizes");
+  const bool cold_feature = c.observation_size > static_cast<int>(kFeatureCount);
+  std::vector<double> cold_mean, cold_std;
+  if (cold_feature) {
+    cold_mean = in.doubles("standardization_cold_mean");
+    cold_std = in.doubles("standardization_cold_std");
+    if (cold_mean.size() != c.regime_names.size() || cold_std.size() != cold_mean.size()) {
+      in.fail("cold-water standardization sizes");
+    }
+  }
   for (std::size_t r = 0; r < c.regime_names.size(); ++r) {
     Standardization s;
     for (std::size_t k = 0; k < kFeatureCount; ++k) {
       s.mean[k] = mean[r * kFeatureCount + k];
       s.std[k] = std[r * kFeatureCount + k];
     }
+    if (cold_feature) s.cold_mean = cold_mean[r], s.cold_std = cold_std[r];
     c.standardization.push_back(s);
   }
   c.rng_action = in.text("rng_action");

@@ -52,6 +52,11 @@ std::vector<double> evaluate_checkpoint(const Checkpoint& checkpoint, const Conf
     throw InputError(origin + ": checkpoint network " + describe_network(checkpoint.network) +
                      " does not match the config's network " + describe_network(config.network));
   }
+  const auto observed = static_cast<int>(observation_size(config.pipeline.features));
+  if (checkpoint.observation_size != observed) {
+    throw InputError(origin + ": checkpoint observes " + std::to_string(checkpoint.observation_size) +
+                     " features, the config " + std::to_string(observed) + " (features.cold_water)");
+  }
   PpoAgent agent(checkpoint.observation_size, checkpoint.network, config.ppo,
                  static_cast<std::uint64_t>(checkpoint.seed));
   agent.parameters() = checkpoint.parameters;

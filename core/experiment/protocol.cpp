@@ -27,8 +27,9 @@ ExperimentData prepare_experiment(const Config& config) {
   pipeline.deep_water = config.env.is_open_cycle();  // the physical plant needs the real cold water
   data.regimes = build_regimes(pipeline);
   for (const auto& regime : data.regimes) {
-    data.train.push_back(make_split(regime, Split::train));
-    data.eval.push_back(make_split(regime, Split::eval));
+    const bool cold_feature = config.pipeline.features.cold_water;
+    data.train.push_back(make_split(regime, Split::train, cold_feature));
+    data.eval.push_back(make_split(regime, Split::eval, cold_feature));
     for (const RegimeSplit* split : {&data.train.back(), &data.eval.back()}) {
       const bool finite = split->observations.allFinite() && std::all_of(split->dt_hat.begin(), split->dt_hat.end(),
                                                                          [](double v) { return std::isfinite(v); });
@@ -139,7 +140,8 @@ RunResult run_protocol(const Config& config, const ExperimentData& data, const R
                        const ResumePoint* resume) {
   RunResult result;
   const auto fresh_agent = [&] {
-    return std::make_unique<PpoAgent>(static_cast<int>(kFeatureCount), config.network, config.ppo,
+    return std::make_unique<PpoAgent>(static_cast<int>(observation_size(config.pipeline.features)), config.network,
+                                      config.ppo,
                                       static_cast<std::uint64_t>(spec.seed));
   };
   // The single-task reference trains a fresh agent (same seed) on each task alone.

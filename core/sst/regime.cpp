@@ -33,6 +33,13 @@ Standardization fit_standardization(const std::vector<Sample>& samples) {
     s.mean[k] = mean;
     s.std[k] = std > 1e-12 ? std : 1.0;
   }
+  double sum = 0.0;
+  for (const auto& sample : samples) sum += sample.cold;
+  s.cold_mean = sum / n;
+  double squares = 0.0;
+  for (const auto& sample : samples) squares += (sample.cold - s.cold_mean) * (sample.cold - s.cold_mean);
+  const double cold_std = std::sqrt(squares / n);
+  s.cold_std = cold_std > 1e-12 ? cold_std : 1.0;
   return s;
 }
 
@@ -191,7 +198,7 @@ std::vector<Regime> build_regimes(const PipelineConfig& config) {
   const SstCatalog catalog = open_sst_catalog(config.data.sst);
   std::optional<SstCatalog> deep;
   const ColdWaterConfig& cw = config.data.cold_water;
-  if (config.deep_water && !cw.files.empty()) {
+  if ((config.deep_water || config.features.cold_water) && !cw.files.empty()) {
     deep = open_field_catalog({cw.files, cw.variable, "data.cold_water", cw.depth, cw.units});
   }
   std::vector<Regime> regimes;

@@ -22,11 +22,16 @@ struct Sample {
   double dt_hat = 0.0;  // (mean − T_c) / delta_t_scale
 };
 
-// z = (x − mean) / std per feature.
+// The observation's length: the four SST features, and T_c with features.cold_water.
+inline std::size_t observation_size(const FeatureConfig& features) { return kFeatureCount + (features.cold_water ? 1 : 0); }
+
+// z = (x − mean) / std per feature, and the same for the window's T_c (the optional fifth).
 struct Standardization {
   Features mean{0.0, 0.0, 0.0, 0.0};
   Features std{1.0, 1.0, 1.0, 1.0};
+  double cold_mean = 0.0, cold_std = 1.0;
   Features apply(const Features& x) const;
+  double apply_cold(double cold) const { return (cold - cold_mean) / cold_std; }
 };
 
 struct RegimeStats {
@@ -53,7 +58,8 @@ struct PipelineConfig {
   FeatureConfig features;
   SplitConfig split;
   std::vector<RegimeConfig> regimes;
-  // Each window's T_c from data.cold_water (the open-cycle plant) rather than the constant.
+  // Each window's T_c from data.cold_water (the open-cycle plant) rather than the constant;
+  // features.cold_water asks for it too.
   bool deep_water = false;
 };
 
@@ -72,7 +78,7 @@ inline std::vector<Sample> window_samples(const BoxField& box, const FeatureConf
   return window_samples(box, features, ColdWater{cold_water_temperature, nullptr}, stats);
 }
 
-// Fits mean and population std per feature; a constant feature keeps std 1.
+// Fits mean and population std per feature (and of T_c); a constant feature keeps std 1.
 Standardization fit_standardization(const std::vector<Sample>& samples);
 
 // The whole pipeline: catalog → boxes → windows → split → standardization. Throws InputError

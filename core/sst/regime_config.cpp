@@ -30,6 +30,8 @@ void describe(ConfigVisitor& v, FeatureConfig& c) {
            false,
            {"per_regime", "global", "none"}});
   v.field({"delta_t_scale", &c.delta_t_scale, "°C; ΔT̂ = (μSST − T_cold) / delta_t_scale"});
+  v.field({"cold_water", &c.cold_water,
+           "observe the window's deep-water T_c (data.cold_water) as a fifth standardized feature"});
 }
 
 void describe(ConfigVisitor& v, SplitConfig& c) {

@@ -22,6 +22,7 @@ struct FeatureConfig {
   double min_valid_fraction = 0.5;         // drop windows with fewer valid (ocean) cells than this
   std::string standardize = "per_regime";  // per_regime | global | none (paper §3.3: per_regime)
   double delta_t_scale = 40.0;             // ΔT̂ = (μSST − T_cold) / delta_t_scale
+  bool cold_water = false;                 // observe the window's T_c as a fifth standardized feature
 };
 
 struct SplitConfig {

@@ -20,6 +20,7 @@ features:
   min_valid_fraction: 0.5
   standardize: "per_regime"
   delta_t_scale: 40
+  cold_water: false
 split:
   train_fraction: 0.8
 regimes:
