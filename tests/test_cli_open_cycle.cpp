@@ -123,8 +123,8 @@ TEST_CASE("features.cold_water observes T_c as a fifth feature, and checkpoints 
   const auto ev = run_cli("-q eval --checkpoints " + dir.file("cf/checkpoints") + " --out " + dir.file("ev"));
   INFO(ev.err);
   REQUIRE(ev.status == 0);
-  otec::test::expect_input_error(run_cli("-q eval --checkpoints " + dir.file("cf/checkpoints") + " --config " +
-                                         kSmoke + " --out " + dir.file("ev4")),
+  otec::test::expect_input_error(run_cli("-q eval --checkpoints " + dir.file("cf/checkpoints") + " --config " + kSmoke +
+                                         " --out " + dir.file("ev4")),
                                  "checkpoint observes 5 features, the config 4 (features.cold_water)");
 }
 

@@ -141,8 +141,7 @@ RunResult run_protocol(const Config& config, const ExperimentData& data, const R
   RunResult result;
   const auto fresh_agent = [&] {
     return std::make_unique<PpoAgent>(static_cast<int>(observation_size(config.pipeline.features)), config.network,
-                                      config.ppo,
-                                      static_cast<std::uint64_t>(spec.seed));
+                                      config.ppo, static_cast<std::uint64_t>(spec.seed));
   };
   // The single-task reference trains a fresh agent (same seed) on each task alone.
   const bool fresh_per_task = method_info(spec.method).fresh_per_task;

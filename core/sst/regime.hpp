@@ -23,7 +23,9 @@ struct Sample {
 };
 
 // The observation's length: the four SST features, and T_c with features.cold_water.
-inline std::size_t observation_size(const FeatureConfig& features) { return kFeatureCount + (features.cold_water ? 1 : 0); }
+inline std::size_t observation_size(const FeatureConfig& features) {
+  return kFeatureCount + (features.cold_water ? 1 : 0);
+}
 
 // z = (x − mean) / std per feature, and the same for the window's T_c (the optional fifth).
 struct Standardization {
