@@ -160,6 +160,9 @@ void validate_config(const Config& c, const ConfigMarks& marks) {
                 "must lie in [0, 1], got " + format_double(f.min_valid_fraction));
   check.require(f.delta_t_scale > 0, "features.delta_t_scale",
                 "must be positive, got " + format_double(f.delta_t_scale));
+  const double depth = c.pipeline.data.cold_water.depth;
+  check.require(std::isfinite(depth) && depth > 0, "data.cold_water.depth",
+                "must be a depth below the surface, > 0 m, got " + format_double(depth));
   const double tf = c.pipeline.split.train_fraction;
   check.require(tf > 0 && tf <= 1, "split.train_fraction", "must lie in (0, 1], got " + format_double(tf));
   check.require(!c.pipeline.regimes.empty(), "regimes", "must list at least one regime");
