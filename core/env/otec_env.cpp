@@ -34,10 +34,11 @@ PlantControls plant_controls(const float* action, ActionMap map) {
   return {action_to_control(action[0], map), action_to_control(action[1], map), action_to_control(action[2], map)};
 }
 
-// The reward of `action` at sample t, and what the plant did.
-double sample_reward(const RegimeSplit& split, std::size_t t, const float* action, ActionMap map,
+// The reward of `action` at sample t, and what the plant did. `map` and `open_cycle` come
+// from the config once, not per step.
+double sample_reward(const RegimeSplit& split, std::size_t t, const float* action, ActionMap map, bool open_cycle,
                      const EnvConfig& config, StepInfo* info) {
-  if (config.is_open_cycle()) {
+  if (open_cycle) {
     const PlantControls u = plant_controls(action, map);
     const PlantState state = evaluate_plant(config.open_cycle, split.warm[t], split.cold[t], u);
     if (info != nullptr) info->power = state.net_kw, info->controls = {u.warm_flow, u.flash_depth, u.cold_flow};
@@ -51,7 +52,7 @@ double sample_reward(const RegimeSplit& split, std::size_t t, const float* actio
 }  // namespace
 
 OtecEnv::OtecEnv(const RegimeSplit& split, const EnvConfig& config)
-    : split_(split), config_(config), map_(parse_action_map(config.action_map)) {
+    : split_(split), config_(config), map_(parse_action_map(config.action_map)), open_cycle_(config.is_open_cycle()) {
   if (split.length() < 1) throw RunError("regime " + split.regime + ": empty split");
 }
 
@@ -66,7 +67,7 @@ StepResult OtecEnv::step(const float* action) {
   StepResult r;
   const auto t = static_cast<std::size_t>(t_);
   r.info.dt_hat = split_.dt_hat[t];
-  r.reward = sample_reward(split_, t, action, map_, config_, &r.info);
+  r.reward = sample_reward(split_, t, action, map_, open_cycle_, config_, &r.info);
   if (t_ + 1 < split_.length()) {
     ++t_;
   } else {
@@ -79,29 +80,30 @@ StepResult OtecEnv::step(const float* action) {
 double mean_reward(const RegimeSplit& split, const Eigen::Ref<const Eigen::MatrixXf>& actions,
                    const EnvConfig& config) {
   const ActionMap map = parse_action_map(config.action_map);
+  const bool open_cycle = config.is_open_cycle();
   double sum = 0.0;
   for (Eigen::Index t = 0; t < split.length(); ++t) {
-    sum += sample_reward(split, static_cast<std::size_t>(t), actions.col(t).data(), map, config, nullptr);
+    sum += sample_reward(split, static_cast<std::size_t>(t), actions.col(t).data(), map, open_cycle, config, nullptr);
   }
   return sum / static_cast<double>(split.length());
 }
 
 double mean_oracle_reward(const RegimeSplit& split, const EnvConfig& config) {
+  const bool open_cycle = config.is_open_cycle();
   double sum = 0.0;
   for (std::size_t t = 0; t < split.dt_hat.size(); ++t) {
-    sum += config.is_open_cycle()
-               ? optimal_plant_controls(config.open_cycle, split.warm[t], split.cold[t], split.reward).reward
-               : oracle_reward(split.dt_hat[t], config.pumping_loss, split.reward);
+    sum += open_cycle ? optimal_plant_controls(config.open_cycle, split.warm[t], split.cold[t], split.reward).reward
+                      : oracle_reward(split.dt_hat[t], config.pumping_loss, split.reward);
   }
   return sum / static_cast<double>(split.length());
 }
 
 double mean_random_reward(const RegimeSplit& split, const EnvConfig& config) {
+  const bool open_cycle = config.is_open_cycle();
   double sum = 0.0;
   for (std::size_t t = 0; t < split.dt_hat.size(); ++t) {
-    sum += config.is_open_cycle()
-               ? mean_random_plant_reward(config.open_cycle, split.warm[t], split.cold[t], split.reward)
-               : random_reward(split.dt_hat[t], config.pumping_loss, split.reward);
+    sum += open_cycle ? mean_random_plant_reward(config.open_cycle, split.warm[t], split.cold[t], split.reward)
+                      : random_reward(split.dt_hat[t], config.pumping_loss, split.reward);
   }
   return sum / static_cast<double>(split.length());
 }

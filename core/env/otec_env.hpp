@@ -57,6 +57,7 @@ class OtecEnv {
   const RegimeSplit& split_;
   EnvConfig config_;  // a copy: cheap, and an env may outlive the config it was made from
   ActionMap map_;
+  bool open_cycle_;
   Eigen::Index t_ = 0;
 };
 
