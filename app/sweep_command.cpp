@@ -218,7 +218,7 @@ SweepOutcome run_sweep_command(const SweepOptions& options, const std::string& d
 
   outcome.data = prepare_experiment(config);
   const ExperimentData& data = outcome.data;
-  outcome.tasks = task_order(data, options.tasks);
+  outcome.tasks = training_order(config, task_order(data, options.tasks));
   const int threads = thread_count(options.selection);
 
   CheckpointStaging staging(out, options.resume);

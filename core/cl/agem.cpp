@@ -19,6 +19,11 @@ Agem::Agem(const AgemConfig& config, const PpoConfig& ppo, std::uint64_t seed)
       memory_(seed) {}
 
 void Agem::start_task(const TaskStart& task) {
+  resume(task);
+  memory_.start_task();
+}
+
+void Agem::resume(const TaskStart& task) {
   if (!loss_) {
     observations_ = task.network.actor().shape().inputs();
     loss_.emplace(task.network, batch_);
@@ -28,7 +33,6 @@ void Agem::start_task(const TaskStart& task) {
     log_probs_ = Eigen::VectorXf::Zero(batch_);
     advantages_ = Eigen::VectorXf::Zero(batch_);
   }
-  memory_.start_task();
 }
 
 void Agem::add_gradient(const Eigen::Ref<const Eigen::VectorXf>& parameters, Eigen::Ref<Eigen::VectorXf> gradient) {

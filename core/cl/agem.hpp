@@ -27,6 +27,7 @@ class Agem final : public Regularizer {
   double penalty(const Eigen::Ref<const Eigen::VectorXf>& /*parameters*/) const override { return 0.0; }
   void add_gradient(const Eigen::Ref<const Eigen::VectorXf>& parameters, Eigen::Ref<Eigen::VectorXf> gradient) override;
   void start_task(const TaskStart& task) override;
+  void resume(const TaskStart& task) override;
   void end_task(const TaskEnd& task) override;
   std::vector<NamedVector> state() const override;
   void restore(const std::vector<NamedVector>& state) override;

@@ -12,13 +12,17 @@ BehaviourCloning::BehaviourCloning(double lambda, const BcConfig& config, std::u
     : lambda_(lambda), config_(config), batch_(batch_size), memory_(seed) {}
 
 void BehaviourCloning::start_task(const TaskStart& task) {
+  resume(task);
+  memory_.start_task();
+}
+
+void BehaviourCloning::resume(const TaskStart& task) {
   if (network_ == nullptr) {
     network_ = &task.network;
     workspace_.emplace(task.network.actor().shape(), batch_);
     minibatch_ = Eigen::MatrixXf::Zero(task.network.actor().shape().inputs() + kTargets, batch_);
     d_mean_ = Eigen::MatrixXf::Zero(kActionSize, batch_);
   }
-  memory_.start_task();
 }
 
 double behaviour_cloning_loss(const ActorCritic<float>& network, const float* parameters,

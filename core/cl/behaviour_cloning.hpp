@@ -29,9 +29,11 @@ class BehaviourCloning final : public Regularizer {
   double penalty(const Eigen::Ref<const Eigen::VectorXf>& parameters) const override;
   void add_gradient(const Eigen::Ref<const Eigen::VectorXf>& parameters, Eigen::Ref<Eigen::VectorXf> gradient) override;
   void start_task(const TaskStart& task) override;
+  void resume(const TaskStart& task) override;
   void end_task(const TaskEnd& task) override;
   std::vector<NamedVector> state() const override;
   void restore(const std::vector<NamedVector>& state) override;
+  void set_strength(double lambda) override { lambda_ = lambda; }
 
   // The memory: per sample the state, then μ* and log σ* (observations + 2·actions rows);
   // checkpoints keep it as bc_memory and bc_layout.

@@ -37,6 +37,7 @@ class Ewc final : public Regularizer {
   const std::vector<EwcAnchor>& anchors() const { return anchors_; }
   std::vector<EwcAnchor>& anchors() { return anchors_; }  // for checkpoints
   double lambda() const { return lambda_; }
+  void set_strength(double lambda) override { lambda_ = lambda; }
 
  private:
   double lambda_;

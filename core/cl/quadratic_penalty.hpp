@@ -23,6 +23,7 @@ class QuadraticPenalty : public Regularizer {
   void restore(const std::vector<NamedVector>& state) override;
 
   double lambda() const { return lambda_; }
+  void set_strength(double lambda) override { lambda_ = lambda; }
   const Eigen::VectorXf& importance() const { return importance_; }  // Ω (empty before the first anchor)
   const Eigen::VectorXf& anchor() const { return anchor_; }          // θ*
 

@@ -44,12 +44,18 @@ class Regularizer {
                             Eigen::Ref<Eigen::VectorXf> gradient) = 0;
   // Before each task's training.
   virtual void start_task(const TaskStart& /*task*/) {}
+  // A run resumed from a checkpoint between two consolidations (restore() done): continue the
+  // current segment from `task.parameters` without starting a new one.
+  virtual void resume(const TaskStart& /*task*/) {}
   // Whether after_step wants every optimizer step (PPO then keeps the minibatch's own gradient).
   virtual bool observes_steps() const { return false; }
   // After each optimizer step: the minibatch's PPO gradient (before the method's term and the
   // clip) and the parameters after the step.
   virtual void after_step(const Eigen::VectorXf& /*task_gradient*/, const Eigen::VectorXf& /*parameters*/) {}
   virtual void end_task(const TaskEnd& task) = 0;
+  // The strength λ from here on (`lambda_schedule: shift` rescales it after each consolidation);
+  // a method without a strength ignores it.
+  virtual void set_strength(double /*lambda*/) {}
   // The state a checkpoint keeps and a resumed run restores (EWC's is stored on its own).
   virtual std::vector<NamedVector> state() const { return {}; }
   virtual void restore(const std::vector<NamedVector>& /*state*/) {}

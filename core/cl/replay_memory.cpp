@@ -17,16 +17,21 @@ void ReplayMemory::append(const Eigen::Ref<const Eigen::MatrixXf>& columns, Eige
   ++tasks_;
 }
 
-void ReplayMemory::start_task() { rng_ = Rng(seed_, kMemoryStream + static_cast<std::uint64_t>(tasks_)); }
+void ReplayMemory::start_task() {
+  rng_ = Rng(seed_, kMemoryStream + static_cast<std::uint64_t>(tasks_));
+  draws_ = 0;
+}
 
 void ReplayMemory::draw(Eigen::Index batch, Eigen::MatrixXf& out) {
   const auto n = static_cast<std::uint64_t>(data_.cols());
   for (Eigen::Index b = 0; b < batch; ++b) out.col(b) = data_.col(static_cast<Eigen::Index>(rng_.below(n)));
+  draws_ += batch;
 }
 
 std::vector<NamedVector> ReplayMemory::state(const std::string& name) const {
   if (empty()) return {};
-  const Eigen::Vector2f layout(static_cast<float>(data_.rows()), static_cast<float>(tasks_));
+  const Eigen::Vector3f layout(static_cast<float>(data_.rows()), static_cast<float>(tasks_),
+                               static_cast<float>(draws_));
   return {{name + "_memory", Eigen::Map<const Eigen::VectorXf>(data_.data(), data_.size())},
           {name + "_layout", layout}};
 }
@@ -35,10 +40,16 @@ void ReplayMemory::restore(const std::vector<NamedVector>& state, const std::str
   if (state.empty()) return;
   const Eigen::VectorXf& layout = state_vector(state, name + "_layout");
   const Eigen::VectorXf& flat = state_vector(state, name + "_memory");
-  const auto rows = layout.size() == 2 ? static_cast<Eigen::Index>(layout[0]) : 0;
+  const auto rows = layout.size() == 3 ? static_cast<Eigen::Index>(layout[0]) : 0;
   if (rows <= 0 || flat.size() % rows != 0) throw InputError("checkpoint: memory '" + name + "' has the wrong size");
   data_ = Eigen::Map<const Eigen::MatrixXf>(flat.data(), rows, flat.size() / rows);
   tasks_ = static_cast<int>(layout[1]);
+  // The stream of the current segment, advanced past the draws already made.
+  start_task();
+  const auto draws = static_cast<long>(layout[2]);
+  const auto n = static_cast<std::uint64_t>(data_.cols());
+  for (long d = 0; d < draws; ++d) rng_.below(n);
+  draws_ = draws;
 }
 
 }  // namespace otec

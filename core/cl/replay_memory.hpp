@@ -31,7 +31,8 @@ class ReplayMemory {
   int tasks() const { return tasks_; }
 
   // For checkpoints: <name>_memory, the samples as one flat vector (column-major), and
-  // <name>_layout = [rows, tasks]; none while empty.
+  // <name>_layout = [rows, tasks, draws since start_task]; none while empty. restore() puts
+  // the minibatch stream back where it stood (a run resumed between consolidations).
   std::vector<NamedVector> state(const std::string& name) const;
   void restore(const std::vector<NamedVector>& state, const std::string& name);
 
@@ -39,6 +40,7 @@ class ReplayMemory {
   std::uint64_t seed_;
   Eigen::MatrixXf data_;
   int tasks_ = 0;
+  long draws_ = 0;  // samples drawn since start_task
   Rng rng_{0};
 };
 

@@ -14,6 +14,8 @@ class Si final : public QuadraticPenalty {
  public:
   Si(double lambda, const SiConfig& config) : QuadraticPenalty(lambda), config_(config) {}
   void start_task(const TaskStart& task) override;
+  // The path integral continues from the parameters the checkpoint held.
+  void resume(const TaskStart& task) override { previous_ = task.parameters; }
   bool observes_steps() const override { return true; }
   void after_step(const Eigen::VectorXf& task_gradient, const Eigen::VectorXf& parameters) override;
   void end_task(const TaskEnd& task) override;

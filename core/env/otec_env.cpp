@@ -88,24 +88,38 @@ double mean_reward(const RegimeSplit& split, const Eigen::Ref<const Eigen::Matri
   return sum / static_cast<double>(split.length());
 }
 
-double mean_oracle_reward(const RegimeSplit& split, const EnvConfig& config) {
+std::vector<double> oracle_rewards(const RegimeSplit& split, const EnvConfig& config) {
   const bool open_cycle = config.is_open_cycle();
-  double sum = 0.0;
-  for (std::size_t t = 0; t < split.dt_hat.size(); ++t) {
-    sum += open_cycle ? optimal_plant_controls(config.open_cycle, split.warm[t], split.cold[t], split.reward).reward
-                      : oracle_reward(split.dt_hat[t], config.pumping_loss, split.reward);
+  std::vector<double> out(split.dt_hat.size());
+  for (std::size_t t = 0; t < out.size(); ++t) {
+    out[t] = open_cycle ? optimal_plant_controls(config.open_cycle, split.warm[t], split.cold[t], split.reward).reward
+                        : oracle_reward(split.dt_hat[t], config.pumping_loss, split.reward);
   }
-  return sum / static_cast<double>(split.length());
+  return out;
+}
+
+std::vector<double> random_rewards(const RegimeSplit& split, const EnvConfig& config) {
+  const bool open_cycle = config.is_open_cycle();
+  std::vector<double> out(split.dt_hat.size());
+  for (std::size_t t = 0; t < out.size(); ++t) {
+    out[t] = open_cycle ? mean_random_plant_reward(config.open_cycle, split.warm[t], split.cold[t], split.reward)
+                        : random_reward(split.dt_hat[t], config.pumping_loss, split.reward);
+  }
+  return out;
+}
+
+double mean_of(const std::vector<double>& values) {
+  double sum = 0.0;
+  for (double v : values) sum += v;
+  return sum / static_cast<double>(values.size());
+}
+
+double mean_oracle_reward(const RegimeSplit& split, const EnvConfig& config) {
+  return mean_of(oracle_rewards(split, config));
 }
 
 double mean_random_reward(const RegimeSplit& split, const EnvConfig& config) {
-  const bool open_cycle = config.is_open_cycle();
-  double sum = 0.0;
-  for (std::size_t t = 0; t < split.dt_hat.size(); ++t) {
-    sum += open_cycle ? mean_random_plant_reward(config.open_cycle, split.warm[t], split.cold[t], split.reward)
-                      : random_reward(split.dt_hat[t], config.pumping_loss, split.reward);
-  }
-  return sum / static_cast<double>(split.length());
+  return mean_of(random_rewards(split, config));
 }
 
 PlantMeans mean_plant_output(const RegimeSplit& split, const Eigen::Ref<const Eigen::MatrixXf>& actions,

@@ -65,6 +65,10 @@ class OtecEnv {
 double mean_reward(const RegimeSplit& split, const Eigen::Ref<const Eigen::MatrixXf>& actions, const EnvConfig& config);
 double mean_oracle_reward(const RegimeSplit& split, const EnvConfig& config);
 double mean_random_reward(const RegimeSplit& split, const EnvConfig& config);
+// The same per sample: the oracle's reward, and the mean reward of uniform random controls.
+std::vector<double> oracle_rewards(const RegimeSplit& split, const EnvConfig& config);
+std::vector<double> random_rewards(const RegimeSplit& split, const EnvConfig& config);
+double mean_of(const std::vector<double>& values);  // Σ in order / n
 
 // The open-cycle plant's output under deterministic controls, mean per sample of the split.
 struct PlantMeans {

@@ -117,6 +117,7 @@ Checkpoint make_checkpoint(const TaskSnapshot& t, const ExperimentData& data, co
   c.curve = t.history.curve;
   c.run_steps = t.history.run_steps;
   c.last_eval = t.history.last_eval;
+  c.protocol_state = t.protocol_state;
   return c;
 }
 
@@ -198,6 +199,7 @@ std::string netcdf_bytes(const std::string& path, const Checkpoint& c) {
     nc.integer("run_steps", c.run_steps);
     nc.integer("last_eval", c.last_eval);
     nc.text(NC_GLOBAL, "method_state", join(state_names, ","));
+    if (!c.protocol_state.empty()) nc.text(NC_GLOBAL, "protocol_state", c.protocol_state);
     nc.text(NC_GLOBAL, "Conventions", "otec-crl checkpoint");
     nc.end_definitions();
     nc.put(v_params, c.parameters.data());
@@ -424,6 +426,7 @@ Checkpoint read_checkpoint(const std::filesystem::path& path) {
   c.task_order = split_names(order);
   c.run_steps = static_cast<long>(in.integer("run_steps"));
   c.last_eval = static_cast<long>(in.integer("last_eval"));
+  c.protocol_state = in.optional_text("protocol_state");
   const std::size_t regimes = c.regime_names.size();
   const std::vector<double> rewards = in.doubles("rewards");
   if (regimes == 0 || rewards.size() != c.task_order.size() * regimes || c.task_index < 0 ||
@@ -481,6 +484,7 @@ ResumePoint resume_point(const Checkpoint& c, const RunSpec& spec, const std::ve
   point.history.curve = c.curve;
   point.history.run_steps = c.run_steps;
   point.history.last_eval = c.last_eval;
+  point.protocol_state = c.protocol_state;
   point.restore = [c, origin](PpoAgent& agent, Regularizer* regularizer) {
     if (agent.parameters().size() != c.parameters.size()) {
       throw InputError(origin + ": checkpoint network does not match the config's");

@@ -34,7 +34,9 @@ void describe(ConfigVisitor& v, Config& c) {
   v.section("si", "Synaptic Intelligence (ppo_si)", [&c](ConfigVisitor& s) { describe(s, c.si); });
   v.section("bc", "behaviour-cloning replay (ppo_bc)", [&c](ConfigVisitor& s) { describe(s, c.bc); });
   v.section("agem", "A-GEM gradient projection (ppo_agem)", [&c](ConfigVisitor& s) { describe(s, c.agem); });
-  v.section("experiment", "sequential protocol and runs", [&c](ConfigVisitor& s) { describe(s, c.experiment); });
+  v.section("cl", "when regularizers consolidate and how strongly (DESIGN §10)",
+            [&c](ConfigVisitor& s) { describe(s, c.cl); });
+  v.section("experiment", "protocol and runs", [&c](ConfigVisitor& s) { describe(s, c.experiment); });
 }
 
 namespace {
@@ -132,6 +134,26 @@ void validate_learning(const Config& c, const Checker& check) {
     check.require(l >= 0, "experiment.ablation_lambda", "must not be negative, got " + format_double(l));
   }
   check.require(e.eval_interval >= 0, "experiment.eval_interval", "must not be negative");
+  check.require(e.cycles >= 1, "experiment.cycles", "must be at least 1, got " + std::to_string(e.cycles));
+  const long task_steps = (e.timesteps_per_task + p.n_steps - 1) / p.n_steps * static_cast<long>(p.n_steps);
+  check.require(!e.gradual() || (e.transition_steps >= 1 && e.transition_steps <= task_steps),
+                "experiment.transition_steps",
+                "must lie in 1.." + std::to_string(task_steps) + " (the env steps of a task), got " +
+                    std::to_string(e.transition_steps));
+  if (e.protocol != "sequential") {
+    for (const auto& m : e.methods) {
+      check.require(!method_info(m).fresh_per_task && !method_info(m).round_robin, "experiment.methods",
+                    "the reference " + m +
+                        " is defined for the sequential protocol only (experiment.protocol: " + e.protocol + ")");
+    }
+  }
+  const ConsolidationConfig& cl = c.cl;
+  check.require(cl.consolidate_every >= 1, "cl.consolidate_every", "must be positive");
+  check.require(cl.detector.delta >= 0 && std::isfinite(cl.detector.delta), "cl.detector.delta",
+                "must be a finite number ≥ 0 (°C), got " + format_double(cl.detector.delta));
+  check.require(cl.detector.threshold > 0 && std::isfinite(cl.detector.threshold), "cl.detector.threshold",
+                "must be positive (°C), got " + format_double(cl.detector.threshold));
+  check.require(cl.detector.min_gap >= 0, "cl.detector.min_gap", "must not be negative");
   check.require(e.sp_alpha >= 0 && e.sp_alpha <= 1, "experiment.sp_alpha", "must lie in [0, 1]");
   check.require(c.ewc.online_decay >= 0 && c.ewc.online_decay <= 1, "ewc.online_decay", "must lie in [0, 1]");
   const std::pair<const char*, double> strengths[] = {
@@ -190,6 +212,17 @@ Config load_config_text(const std::string& yaml, const std::string& origin) {
   const ConfigMarks marks = read_yaml_config_text(yaml, origin, [&config](ConfigVisitor& v) { describe(v, config); });
   validate_config(config, marks);
   return config;
+}
+
+std::string protocol_method_problem(const ExperimentConfig& e) {
+  if (e.protocol == "sequential") return "";
+  for (const auto& m : e.methods) {
+    if (method_info(m).fresh_per_task || method_info(m).round_robin) {
+      return "the reference " + m + " is defined for the sequential protocol only (experiment.protocol: " + e.protocol +
+             ")";
+    }
+  }
+  return "";
 }
 
 double method_strength(const Config& config, const std::string& method) {

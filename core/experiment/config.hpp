@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/cl/consolidation_config.hpp"
 #include "core/cl/ewc_config.hpp"
 #include "core/cl/method_configs.hpp"
 #include "core/common/yaml_config.hpp"
@@ -30,8 +31,18 @@ struct Config {
   SiConfig si;
   BcConfig bc;
   AgemConfig agem;
+  ConsolidationConfig cl;
   ExperimentConfig experiment;
+  // Whether anything of DESIGN §10 departs from the paper's protocol: then the stream's
+  // outputs (online reward, consolidations) are written too.
+  bool nonstationary() const {
+    return experiment.protocol != "sequential" || !cl.at_boundaries() || cl.shift_schedule();
+  }
 };
+
+// Why experiment.methods cannot run under experiment.protocol ("" if they can): the
+// single-task and multitask references are defined for the sequential protocol.
+std::string protocol_method_problem(const ExperimentConfig& experiment);
 
 // The strength λ of `method` when experiment.lambda is empty (0 for plain PPO).
 double method_strength(const Config& config, const std::string& method);

@@ -6,9 +6,12 @@
 
 namespace otec {
 
-// `experiment`: the sequential protocol (paper §4.3–4.6) and the run matrix
+// `experiment`: the protocol (paper §4.3–4.6; DESIGN §10) and the run matrix
 // methods × λ × seeds (PPO runs once per seed; λ applies to the regularized methods).
 struct ExperimentConfig {
+  std::string protocol = "sequential";            // sequential | gradual | cyclic
+  int transition_steps = 1024;                    // gradual: env steps at each task's end over which T_{j+1} takes over
+  int cycles = 3;                                 // cyclic: passes over the task list
   int timesteps_per_task = 3000;                  // N: whole rollouts until ≥ N steps per task
   std::vector<int> seeds = {42, 43, 44, 45, 46};  // one run per seed (init, action noise, minibatch order)
   std::vector<std::string> methods = {"ppo", "ppo_ewc"};
@@ -16,9 +19,20 @@ struct ExperimentConfig {
   std::vector<double> ablation_lambda = {0.0, 1000.0, 5000.0, 10000.0};  // λ values of `ablate` (Table V)
   int eval_interval = 0;  // env steps between learning-curve evaluations; 0 = ppo.n_steps
   double sp_alpha = 0.5;  // α of J_SP = α·S + (1 − α)·P (Eq. 14)
+  bool gradual() const { return protocol == "gradual"; }
+  int passes() const { return protocol == "cyclic" ? cycles : 1; }  // times the task list is trained
 };
 
 inline void describe(ConfigVisitor& v, ExperimentConfig& c) {
+  v.field({"protocol",
+           &c.protocol,
+           "sequential (abrupt, known boundaries), gradual (each task fades into the next), cyclic (the task list "
+           "repeated `cycles` times)",
+           false,
+           {"sequential", "gradual", "cyclic"}});
+  v.field({"transition_steps", &c.transition_steps,
+           "protocol gradual: env steps at the end of each task over which the next regime's share rises 0 → 1"});
+  v.field({"cycles", &c.cycles, "protocol cyclic: how many times the task list is trained"});
   v.field({"timesteps_per_task", &c.timesteps_per_task, "N: env steps per task (whole rollouts, ≥ N)"});
   v.field({"seeds", &c.seeds, "seeds of the runs (init, action noise, minibatch order)"});
   v.field({"methods", &c.methods,

@@ -2,11 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <memory>
 #include <optional>
+#include <sstream>
+#include <stdexcept>
 
 #include "core/cl/methods.hpp"
+#include "core/cl/wasserstein.hpp"
 #include "core/common/errors.hpp"
 #include "core/common/format.hpp"
 
@@ -38,12 +43,36 @@ ExperimentData prepare_experiment(const Config& config) {
                          ": non-finite features after standardization (check the SST values and delta_t_scale)");
       }
     }
-    data.oracle_train.push_back(mean_oracle_reward(data.train.back(), config.env));
+    if (config.nonstationary()) {
+      data.sample_oracle.push_back(oracle_rewards(data.train.back(), config.env));
+      data.sample_random.push_back(random_rewards(data.train.back(), config.env));
+      data.oracle_train.push_back(mean_of(data.sample_oracle.back()));
+    } else {
+      data.oracle_train.push_back(mean_oracle_reward(data.train.back(), config.env));
+    }
     data.oracle_eval.push_back(mean_oracle_reward(data.eval.back(), config.env));
     data.random_eval.push_back(mean_random_reward(data.eval.back(), config.env));
     if (config.env.is_open_cycle()) data.oracle_net_kw.push_back(mean_oracle_net_kw(data.eval.back(), config.env));
   }
+  data.protocol = protocol_of(config);
   return data;
+}
+
+ExperimentData::Protocol protocol_of(const Config& config) {
+  const long n = config.ppo.n_steps;
+  ExperimentData::Protocol p;
+  p.nonstationary = config.nonstationary();
+  p.passes = config.experiment.passes();
+  p.steps_per_task = (config.experiment.timesteps_per_task + n - 1) / n * n;
+  p.transition_steps = config.experiment.gradual() ? config.experiment.transition_steps : 0;
+  p.detects = config.cl.detected();
+  return p;
+}
+
+std::vector<std::size_t> training_order(const Config& config, const std::vector<std::size_t>& tasks) {
+  std::vector<std::size_t> order;
+  for (int c = 0; c < config.experiment.passes(); ++c) order.insert(order.end(), tasks.begin(), tasks.end());
+  return order;
 }
 
 std::string RunSpec::label() const {
@@ -135,6 +164,53 @@ class RoundRobin {
 
 }  // namespace
 
+namespace {
+
+// W1 between the train ΔT̂ of consecutive tasks (the shift schedule at known boundaries).
+std::vector<double> boundary_distances(const Config& config, const ExperimentData& data,
+                                       const std::vector<std::size_t>& tasks) {
+  std::vector<double> distances;
+  if (!config.cl.shift_schedule() || !config.cl.at_boundaries()) return distances;
+  for (std::size_t j = 0; j + 1 < tasks.size(); ++j) {
+    distances.push_back(wasserstein_1d(data.train[tasks[j]].dt_hat, data.train[tasks[j + 1]].dt_hat));
+  }
+  return distances;
+}
+
+// What a checkpoint keeps of a run's stream beyond the agent and the regularizer, one line each.
+std::string protocol_state(const RegimeStream& stream, const ConsolidationSchedule* schedule, const PpoAgent& agent,
+                           const StreamTotals& online) {
+  char totals[160];
+  std::snprintf(totals, sizeof totals, "%ld %a %a %a", online.steps, online.reward, online.oracle, online.random);
+  return "stream " + stream.state() + "\nepisode_start " + (agent.cursor().episode_start ? "1" : "0") + "\nonline " +
+         totals + "\nschedule " + (schedule != nullptr ? schedule->state() : "") + "\n";
+}
+
+void restore_protocol_state(const std::string& text, RegimeStream& stream, ConsolidationSchedule* schedule,
+                            PpoAgent& agent, StreamTotals& online) {
+  std::istringstream in(text);
+  std::string line;
+  bool episode_start = true;
+  while (std::getline(in, line)) {
+    const auto space = line.find(' ');
+    const std::string key = line.substr(0, space), value = space == std::string::npos ? "" : line.substr(space + 1);
+    if (key == "stream") stream.restore(value);
+    if (key == "episode_start") episode_start = value == "1";
+    if (key == "online") {
+      std::istringstream fields(value);
+      std::string reward, oracle, random;
+      if (!(fields >> online.steps >> reward >> oracle >> random)) throw std::invalid_argument("damaged online totals");
+      online.reward = std::strtod(reward.c_str(), nullptr);
+      online.oracle = std::strtod(oracle.c_str(), nullptr);
+      online.random = std::strtod(random.c_str(), nullptr);
+    }
+    if (key == "schedule" && schedule != nullptr && !value.empty()) schedule->restore(value);
+  }
+  agent.set_cursor({stream.observation(), episode_start});
+}
+
+}  // namespace
+
 RunResult run_protocol(const Config& config, const ExperimentData& data, const RunSpec& spec,
                        const std::vector<std::size_t>& tasks, Regularizer* regularizer, const RunObserver& observer,
                        const ResumePoint* resume) {
@@ -145,10 +221,28 @@ RunResult run_protocol(const Config& config, const ExperimentData& data, const R
   };
   // The single-task reference trains a fresh agent (same seed) on each task alone.
   const bool fresh_per_task = method_info(spec.method).fresh_per_task;
+  const ExperimentData::Protocol plan = protocol_of(config);
+  RegimeStream stream(data.train, config.env, {tasks, plan.steps_per_task, plan.transition_steps},
+                      Rng(static_cast<std::uint64_t>(spec.seed), kMixingStream));
+  std::optional<ConsolidationSchedule> schedule;
+  if (regularizer != nullptr) schedule.emplace(config.cl, spec.lambda, boundary_distances(config, data, tasks));
+  const bool online = !data.sample_oracle.empty();
   std::unique_ptr<PpoAgent> owner = fresh_agent();
   if (resume != nullptr) {
     result = resume->history;
     resume->restore(*owner, regularizer);
+    if (!resume->protocol_state.empty()) {
+      try {
+        restore_protocol_state(resume->protocol_state, stream, schedule ? &*schedule : nullptr, *owner, result.online);
+      } catch (const std::invalid_argument& e) {
+        throw InputError(spec.label() + ": checkpoint protocol state: " + e.what());
+      }
+    }
+    if (schedule) {
+      result.consolidations = schedule->events();
+      regularizer->set_strength(schedule->strength());
+      regularizer->resume({owner->network(), owner->parameters()});
+    }
   }
   result.spec = spec;
   result.tasks = tasks;
@@ -157,38 +251,65 @@ RunResult run_protocol(const Config& config, const ExperimentData& data, const R
   long task_steps = 0;
   std::optional<RoundRobin> multitask;
   if (method_info(spec.method).round_robin) multitask.emplace(config, data, tasks, j);
+  const auto consolidate = [&](PpoAgent& agent) {
+    // Algorithm 1, lines 16–17: the Fisher on the final rollout, then θ* ← θ.
+    regularizer->end_task(
+        {agent.network(), agent.parameters(), agent.buffer().observations, agent.fisher_rng(), &agent.buffer()});
+    regularizer->set_strength(schedule->consolidate(result.run_steps, j));
+    result.consolidations = schedule->events();
+  };
   try {
     for (; j < tasks.size(); ++j) {
       if (observer.stop_requested()) throw RunInterrupted();
       task_steps = 0;
       if (fresh_per_task && j > 0) owner = fresh_agent();
       PpoAgent& agent = *owner;
-      if (regularizer != nullptr) regularizer->start_task({agent.network(), agent.parameters()});
+      const bool boundaries = config.cl.at_boundaries();
+      if (regularizer != nullptr && (boundaries || result.run_steps == 0)) {
+        regularizer->start_task({agent.network(), agent.parameters()});
+      }
       const auto after_rollout = [&](long done) {
+        const long before = result.run_steps;
         result.run_steps += done - task_steps;
         task_steps = done;
+        long step = before;
+        for (const ServedSample& s : stream.log()) {
+          ++step;
+          if (online) {
+            result.online.reward += s.reward;
+            result.online.oracle += data.sample_oracle[s.regime][s.sample];
+            result.online.random += data.sample_random[s.regime][s.sample];
+          }
+          if (schedule) {
+            const RegimeSplit& split = data.train[s.regime];
+            schedule->observe(step, split.warm[s.sample], split.dt_hat[s.sample]);
+          }
+        }
+        result.online.steps += static_cast<long>(stream.log().size());
+        stream.clear_log();
         if (result.run_steps - result.last_eval >= interval) {
           result.curve.push_back({j, result.run_steps, evaluate_all(agent, data, config.env)});
           result.last_eval = result.run_steps;
+        }
+        if (schedule && !boundaries && schedule->due(result.run_steps)) {
+          consolidate(agent);
+          regularizer->start_task({agent.network(), agent.parameters()});
         }
         if (observer.stop_requested()) throw RunInterrupted();
       };
       if (multitask) {
         multitask->train_task(agent, j, regularizer, after_rollout);
       } else {
-        OtecEnv env(data.train[tasks[j]], config.env);
-        agent.train_task(env, config.experiment.timesteps_per_task, regularizer, after_rollout);
+        const bool reset = stream.begin_task(j);
+        agent.train_task(stream, config.experiment.timesteps_per_task, regularizer, after_rollout, reset);
       }
-      // Algorithm 1, lines 16–17: the Fisher on the final rollout, then θ* ← θ.
-      if (regularizer != nullptr) {
-        regularizer->end_task(
-            {agent.network(), agent.parameters(), agent.buffer().observations, agent.fisher_rng(), &agent.buffer()});
-      }
+      if (schedule && boundaries) consolidate(agent);
       result.rewards.push_back(evaluate_all(agent, data, config.env));
       if (config.env.is_open_cycle()) result.plant.push_back(evaluate_plant_all(agent, data, config.env));
       if (observer.task_done) {
-        observer.task_done({spec, j, data.regimes[tasks[j]].config.name, task_steps, result.rewards.back(), agent,
-                            regularizer, result});
+        observer.task_done(
+            {spec, j, data.regimes[tasks[j]].config.name, task_steps, result.rewards.back(), agent, regularizer, result,
+             multitask ? "" : protocol_state(stream, schedule ? &*schedule : nullptr, agent, result.online)});
       }
     }
   } catch (const NumericalError& e) {

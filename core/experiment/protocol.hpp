@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/cl/consolidation_schedule.hpp"
 #include "core/cl/regularizer.hpp"
 #include "core/env/otec_env.hpp"
 #include "core/experiment/config.hpp"
@@ -23,10 +24,22 @@ struct ExperimentData {
   std::vector<RegimeSplit> eval;
   std::vector<double> oracle_train, oracle_eval, random_eval;  // per regime, mean per step
   std::vector<double> oracle_net_kw;  // per regime, the open-cycle oracle's mean net power (empty: Eq. 4)
+  // Per regime and train sample, the oracle's and random controls' reward: the online
+  // regret's references (only for Config::nonstationary(); else empty).
+  std::vector<std::vector<double>> sample_oracle, sample_random;
+  // What the outputs need of the protocol (DESIGN §10).
+  struct Protocol {
+    bool nonstationary = false;  // Config::nonstationary(): the stream's CSVs are written too
+    int passes = 1;              // experiment.cycles under `cyclic`: the outputs carry a cycle column
+    long steps_per_task = 0;     // env steps of a task (whole rollouts)
+    long transition_steps = 0;   // gradual: the ramp before each boundary; 0 = abrupt
+    bool detects = false;        // cl.consolidate: detected (detection.csv)
+  } protocol;
   std::size_t index_of(const std::string& regime) const;  // throws InputError if unknown
 };
 
 ExperimentData prepare_experiment(const Config& config);
+ExperimentData::Protocol protocol_of(const Config& config);
 
 struct RunSpec {
   std::string method = "ppo";
@@ -43,6 +56,16 @@ struct CurvePoint {
   std::vector<double> rewards;
 };
 
+// The online reward over the whole training stream (DESIGN §10): sums over every env step
+// served, beside the oracle's and random controls' rewards on the same samples.
+struct StreamTotals {
+  long steps = 0;
+  double reward = 0.0, oracle = 0.0, random = 0.0;
+  double mean_reward() const { return steps > 0 ? reward / static_cast<double>(steps) : 0.0; }
+  // 1 − normalized regret = (Σr − Σr_random)/(Σr_oracle − Σr_random).
+  double normalized() const { return oracle != random ? (reward - random) / (oracle - random) : 0.0; }
+};
+
 enum class RunStatus { complete, failed, interrupted };
 const char* run_status_name(RunStatus status);
 
@@ -52,6 +75,8 @@ struct RunResult {
   std::vector<std::vector<double>> rewards;    // R[j][k]: after task j, on regime k (Eq. 15)
   std::vector<std::vector<PlantMeans>> plant;  // the open-cycle plant's output, like rewards (empty for Eq. 4)
   std::vector<CurvePoint> curve;
+  std::vector<ConsolidationEvent> consolidations;  // every consolidation of the regularizer
+  StreamTotals online;
   long run_steps = 0;  // env steps trained so far
   long last_eval = 0;  // run step of the last learning-curve evaluation
   RunStatus status = RunStatus::complete;
@@ -68,7 +93,8 @@ struct TaskSnapshot {
   const std::vector<double>& rewards;  // R[task][k] for every regime k
   const PpoAgent& agent;
   const Regularizer* regularizer;
-  const RunResult& history;  // everything up to and including this task
+  const RunResult& history;    // everything up to and including this task
+  std::string protocol_state;  // the stream's and the consolidation schedule's state, for --resume
 };
 
 struct RunObserver {
@@ -82,7 +108,15 @@ struct RunObserver {
 struct ResumePoint {
   RunResult history;
   std::function<void(PpoAgent&, Regularizer*)> restore;
+  std::string protocol_state;  // TaskSnapshot::protocol_state of that task end
 };
+
+// The task order a run trains: `tasks` once, or `experiment.cycles` times under `cyclic`.
+std::vector<std::size_t> training_order(const Config& config, const std::vector<std::size_t>& tasks);
+// The 1-based cycle of task position j when `tasks` of a run holds `passes` cycles.
+inline std::size_t cycle_of(std::size_t j, std::size_t task_count, int passes) {
+  return j / (task_count / static_cast<std::size_t>(passes)) + 1;
+}
 
 // Mean per-step reward of the deterministic policy on each regime's eval split.
 std::vector<double> evaluate_all(const PpoAgent& agent, const ExperimentData& data, const EnvConfig& env);

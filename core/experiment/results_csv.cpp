@@ -1,5 +1,6 @@
 #include "core/experiment/results_csv.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -10,6 +11,7 @@
 #include "core/experiment/checkpoint.hpp"
 #include "core/experiment/continual_metrics.hpp"
 #include "core/experiment/metrics.hpp"
+#include "core/experiment/stream_metrics.hpp"
 
 namespace otec {
 
@@ -24,6 +26,19 @@ namespace {
 CsvRow run_columns(const RunSpec& spec) {
   CsvRow row;
   row.add(spec.method).add(spec.lambda).add(spec.seed);
+  return row;
+}
+
+// Under `cyclic` (data.protocol.passes > 1) a task position j names its cycle in a `cycle` column,
+// placed before `column`; otherwise the columns are the sequential protocol's.
+std::vector<std::string> with_cycle(std::vector<std::string> columns, const std::string& column,
+                                    const ExperimentData& data) {
+  if (data.protocol.passes > 1) columns.insert(std::find(columns.begin(), columns.end(), column), "cycle");
+  return columns;
+}
+
+CsvRow& add_cycle(CsvRow& row, const RunResult& run, std::size_t j, const ExperimentData& data) {
+  if (data.protocol.passes > 1) row.add(cycle_of(j, run.tasks.size(), data.protocol.passes));
   return row;
 }
 
@@ -45,6 +60,11 @@ std::string method_label(const RunSpec& spec) {
   return has_strength(spec.method) ? display + " λ=" + format_double(spec.lambda) : display;
 }
 
+bool has_detections(const RunResult& run) {
+  return std::any_of(run.consolidations.begin(), run.consolidations.end(),
+                     [](const ConsolidationEvent& e) { return e.detected >= 0; });
+}
+
 // value(item) for each item (one per seed of a group), in order.
 template <class Item, class Fn>
 std::vector<double> per_item(const std::vector<Item>& items, Fn value) {
@@ -56,10 +76,24 @@ std::vector<double> per_item(const std::vector<Item>& items, Fn value) {
 
 }  // namespace
 
+std::string rewards_header(const ExperimentData& data) {
+  return data.protocol.passes > 1
+             ? "method,lambda,seed,cycle,trained_through,task,avg_reward,oracle_reward,random_reward,normalized\n"
+             : kRewardsHeader;
+}
+
+std::string plant_header(const ExperimentData& data) {
+  return data.protocol.passes > 1
+             ? "method,lambda,seed,cycle,trained_through,task,net_kw,gross_kw,pumping_kw,fresh_water_m3_per_day,"
+               "oracle_net_kw\n"
+             : kPlantHeader;
+}
+
 void append_reward_rows(std::string& csv, const RunSpec& spec, const std::string& trained_through,
-                        const std::vector<double>& rewards, const ExperimentData& data) {
+                        const std::vector<double>& rewards, const ExperimentData& data, std::size_t cycle) {
   for (std::size_t k = 0; k < rewards.size(); ++k) {
     CsvRow row = run_columns(spec);
+    if (cycle > 0) row.add(cycle);
     row.add(trained_through)
         .add(data.regimes[k].config.name)
         .add(rewards[k])
@@ -72,9 +106,10 @@ void append_reward_rows(std::string& csv, const RunSpec& spec, const std::string
 }
 
 void append_plant_rows(std::string& csv, const RunSpec& spec, const std::string& trained_through,
-                       const std::vector<PlantMeans>& plant, const ExperimentData& data) {
+                       const std::vector<PlantMeans>& plant, const ExperimentData& data, std::size_t cycle) {
   for (std::size_t k = 0; k < plant.size(); ++k) {
     CsvRow row = run_columns(spec);
+    if (cycle > 0) row.add(cycle);
     row.add(trained_through)
         .add(data.regimes[k].config.name)
         .add(plant[k].net_kw)
@@ -88,31 +123,34 @@ void append_plant_rows(std::string& csv, const RunSpec& spec, const std::string&
 }
 
 std::string plant_csv(const std::vector<RunResult>& runs, const ExperimentData& data) {
-  std::string csv = kPlantHeader;
+  std::string csv = plant_header(data);
   for (const auto& run : runs) {
     for (std::size_t j = 0; j < run.plant.size(); ++j) {
-      append_plant_rows(csv, run.spec, data.regimes[run.tasks[j]].config.name, run.plant[j], data);
+      append_plant_rows(csv, run.spec, data.regimes[run.tasks[j]].config.name, run.plant[j], data,
+                        data.protocol.passes > 1 ? cycle_of(j, run.tasks.size(), data.protocol.passes) : 0);
     }
   }
   return csv;
 }
 
 std::string rewards_csv(const std::vector<RunResult>& runs, const ExperimentData& data) {
-  std::string csv = kRewardsHeader;
+  std::string csv = rewards_header(data);
   for (const auto& run : runs) {
     for (std::size_t j = 0; j < run.rewards.size(); ++j) {
-      append_reward_rows(csv, run.spec, data.regimes[run.tasks[j]].config.name, run.rewards[j], data);
+      append_reward_rows(csv, run.spec, data.regimes[run.tasks[j]].config.name, run.rewards[j], data,
+                         data.protocol.passes > 1 ? cycle_of(j, run.tasks.size(), data.protocol.passes) : 0);
     }
   }
   return csv;
 }
 
 std::string forgetting_csv(const std::vector<RunResult>& runs, const ExperimentData& data, double sp_alpha) {
-  CsvTable csv({"method", "lambda", "seed", "task", "forgetting"});
+  CsvTable csv(with_cycle({"method", "lambda", "seed", "task", "forgetting"}, "task", data));
   for (const auto& run : runs) {
     const RunMetrics m = compute_metrics(run.rewards, run.tasks, sp_alpha);
     for (std::size_t j = 0; j < m.forgetting.size(); ++j) {
-      csv.add(run_columns(run.spec).add(data.regimes[run.tasks[j]].config.name).add(m.forgetting[j]));
+      CsvRow row = run_columns(run.spec);
+      csv.add(add_cycle(row, run, j, data).add(data.regimes[run.tasks[j]].config.name).add(m.forgetting[j]));
     }
   }
   return csv.text();
@@ -128,11 +166,13 @@ std::string stability_plasticity_csv(const std::vector<RunResult>& runs, double 
 }
 
 std::string learning_curves_csv(const std::vector<RunResult>& runs, const ExperimentData& data) {
-  CsvTable csv({"method", "lambda", "seed", "training_task", "step", "eval_task", "avg_reward"});
+  CsvTable csv(with_cycle({"method", "lambda", "seed", "training_task", "step", "eval_task", "avg_reward"},
+                          "training_task", data));
   for (const auto& run : runs) {
     for (const auto& point : run.curve) {
       for (std::size_t k = 0; k < point.rewards.size(); ++k) {
-        csv.add(run_columns(run.spec)
+        CsvRow row = run_columns(run.spec);
+        csv.add(add_cycle(row, run, point.task, data)
                     .add(data.regimes[run.tasks[point.task]].config.name)
                     .add(static_cast<int>(point.step))
                     .add(data.regimes[k].config.name)
@@ -160,13 +200,15 @@ std::string continual_metrics_csv(const std::vector<RunResult>& runs, const Expe
 }
 
 std::string task_metrics_csv(const std::vector<RunResult>& runs, const ExperimentData& data) {
-  CsvTable csv({"method", "lambda", "seed", "task", "forgetting_normalized", "auc", "auc_clipped", "auc_single_task",
-                "auc_single_task_clipped", "auc_diff", "forward_transfer"});
+  CsvTable csv(with_cycle({"method", "lambda", "seed", "task", "forgetting_normalized", "auc", "auc_clipped",
+                           "auc_single_task", "auc_single_task_clipped", "auc_diff", "forward_transfer"},
+                          "task", data));
   for (const auto& run : runs) {
     const ContinualMetrics m = continual_metrics(run, single_task_reference(runs, run.spec.seed), data);
     for (std::size_t j = 0; j < m.tasks.size(); ++j) {
       const TaskTransfer& t = m.tasks[j];
-      csv.add(run_columns(run.spec)
+      CsvRow row = run_columns(run.spec);
+      csv.add(add_cycle(row, run, j, data)
                   .add(data.regimes[run.tasks[j]].config.name)
                   .add_or_blank(t.forgetting_normalized)
                   .add_or_blank(t.auc)
@@ -181,9 +223,14 @@ std::string task_metrics_csv(const std::vector<RunResult>& runs, const Experimen
 }
 
 std::string summary_csv(const std::vector<RunResult>& runs, const ExperimentData& data, double sp_alpha) {
-  CsvTable csv({"method", "lambda", "metric", "trained_through", "task", "mean", "std", "n", "ci_low", "ci_high"});
-  auto add = [&csv](const RunSpec& spec, const std::string& metric, const std::string& through, const std::string& task,
-                    const std::vector<double>& all) {
+  CsvTable csv(
+      with_cycle({"method", "lambda", "metric", "trained_through", "task", "mean", "std", "n", "ci_low", "ci_high"},
+                 "trained_through", data));
+  // `position`: the task position whose cycle the row names (cyclic only); npos: none.
+  constexpr std::size_t none = std::string::npos;
+  auto add = [&csv, &data](const RunResult& run, const std::string& metric, std::size_t position,
+                           const std::string& through, const std::string& task, const std::vector<double>& all) {
+    const RunSpec& spec = run.spec;
     std::vector<double> values;
     for (double v : all) {
       if (!std::isnan(v)) values.push_back(v);
@@ -191,17 +238,15 @@ std::string summary_csv(const std::vector<RunResult>& runs, const ExperimentData
     if (values.empty()) return;
     const Summary s = summarize(values);
     const Interval ci = bootstrap_interval(values);
-    csv.add(CsvRow()
-                .add(spec.method)
-                .add(spec.lambda)
-                .add(metric)
-                .add(through)
-                .add(task)
-                .add(s.mean)
-                .add(s.std)
-                .add(s.n)
-                .add(ci.low)
-                .add(ci.high));
+    CsvRow row;
+    row.add(spec.method).add(spec.lambda).add(metric);
+    if (data.protocol.passes > 1) {
+      if (position == none)
+        row.add("");
+      else
+        row.add(cycle_of(position, run.tasks.size(), data.protocol.passes));
+    }
+    csv.add(row.add(through).add(task).add(s.mean).add(s.std).add(s.n).add(ci.low).add(ci.high));
   };
   for (const auto& group : by_method(runs)) {
     const RunResult& first = *group.front();
@@ -211,8 +256,8 @@ std::string summary_csv(const std::vector<RunResult>& runs, const ExperimentData
         const auto reward = per_item(group, [&](const RunResult* run) { return run->rewards[j][k]; });
         const auto normalized =
             per_item(reward, [&](double r) { return normalized_score(r, data.oracle_eval[k], data.random_eval[k]); });
-        add(first.spec, "avg_reward", through, data.regimes[k].config.name, reward);
-        add(first.spec, "normalized", through, data.regimes[k].config.name, normalized);
+        add(first, "avg_reward", j, through, data.regimes[k].config.name, reward);
+        add(first, "normalized", j, through, data.regimes[k].config.name, normalized);
       }
     }
     std::vector<RunMetrics> metrics;
@@ -220,7 +265,7 @@ std::string summary_csv(const std::vector<RunResult>& runs, const ExperimentData
     for (const RunResult* run : group) metrics.push_back(compute_metrics(run->rewards, run->tasks, sp_alpha));
     for (std::size_t j = 0; j < metrics.front().forgetting.size(); ++j) {
       const auto values = per_item(metrics, [&](const RunMetrics& m) { return m.forgetting[j]; });
-      add(first.spec, "forgetting", "", data.regimes[first.tasks[j]].config.name, values);
+      add(first, "forgetting", j, "", data.regimes[first.tasks[j]].config.name, values);
     }
     const std::pair<const char*, double RunMetrics::*> scalars[] = {{"S", &RunMetrics::stability},
                                                                     {"P", &RunMetrics::plasticity},
@@ -229,7 +274,7 @@ std::string summary_csv(const std::vector<RunResult>& runs, const ExperimentData
                                                                     {"mean_forgetting", &RunMetrics::mean_forgetting}};
     for (const auto& scalar : scalars) {
       const auto member = scalar.second;  // a named copy: lambdas may not capture structured bindings in clang 14
-      add(first.spec, scalar.first, "", "", per_item(metrics, [member](const RunMetrics& m) { return m.*member; }));
+      add(first, scalar.first, none, "", "", per_item(metrics, [member](const RunMetrics& m) { return m.*member; }));
     }
     std::vector<ContinualMetrics> continual;
     continual.reserve(group.size());
@@ -244,7 +289,7 @@ std::string summary_csv(const std::vector<RunResult>& runs, const ExperimentData
           {"auc_diff", &TaskTransfer::auc_diff}};
       for (const auto& metric : per_task) {
         const auto member = metric.second;
-        add(first.spec, metric.first, "", task,
+        add(first, metric.first, j, "", task,
             per_item(continual, [&](const ContinualMetrics& m) { return m.tasks[j].*member; }));
       }
     }
@@ -256,8 +301,108 @@ std::string summary_csv(const std::vector<RunResult>& runs, const ExperimentData
         {"mean_auc_diff", &ContinualMetrics::mean_auc_diff}};
     for (const auto& scalar : continual_scalars) {
       const auto member = scalar.second;
-      add(first.spec, scalar.first, "", "",
+      add(first, scalar.first, none, "", "",
           per_item(continual, [member](const ContinualMetrics& m) { return m.*member; }));
+    }
+    if (data.protocol.nonstationary) {
+      add(first, "online_reward", none, "", "",
+          per_item(group, [](const RunResult* run) { return run->online.mean_reward(); }));
+      add(first, "online_normalized", none, "", "",
+          per_item(group, [](const RunResult* run) { return run->online.normalized(); }));
+      {
+        std::vector<DetectionStats> detection;
+        detection.reserve(group.size());
+        for (const RunResult* run : group) detection.push_back(detection_stats(*run, data.protocol));
+        if (std::any_of(group.begin(), group.end(), [](const RunResult* run) { return has_detections(*run); })) {
+          add(first, "detection_delay", none, "", "",
+              per_item(detection, [](const DetectionStats& d) { return d.mean_delay; }));
+          add(first, "false_alarms", none, "", "",
+              per_item(detection, [](const DetectionStats& d) { return static_cast<double>(d.false_alarms); }));
+          add(first, "missed_boundaries", none, "", "",
+              per_item(detection, [](const DetectionStats& d) { return static_cast<double>(d.missed()); }));
+        }
+      }
+    }
+    if (data.protocol.passes > 1) {
+      std::vector<std::vector<CycleReturn>> returns;
+      returns.reserve(group.size());
+      for (const RunResult* run : group) returns.push_back(cycle_returns(*run, data));
+      for (std::size_t i = 0; i < returns.front().size(); ++i) {
+        const CycleReturn& r = returns.front()[i];
+        const std::string task = data.regimes[first.tasks[r.position]].config.name;
+        add(first, "cycle_forgetting", r.position, "", task,
+            per_item(returns, [i](const std::vector<CycleReturn>& v) { return v[i].forgetting; }));
+        add(first, "relearn_steps", r.position, "", task,
+            per_item(returns, [i](const std::vector<CycleReturn>& v) { return v[i].relearn_steps; }));
+      }
+    }
+  }
+  return csv.text();
+}
+
+std::string online_metrics_csv(const std::vector<RunResult>& runs) {
+  CsvTable csv({"method", "lambda", "seed", "steps", "online_reward", "online_normalized", "reward_sum", "oracle_sum",
+                "random_sum"});
+  for (const auto& run : runs) {
+    const StreamTotals& t = run.online;
+    csv.add(run_columns(run.spec)
+                .add(static_cast<std::size_t>(t.steps))
+                .add(t.mean_reward())
+                .add(t.normalized())
+                .add(t.reward)
+                .add(t.oracle)
+                .add(t.random));
+  }
+  return csv.text();
+}
+
+std::string consolidations_csv(const std::vector<RunResult>& runs, const ExperimentData& data) {
+  CsvTable csv(
+      with_cycle({"method", "lambda", "seed", "step", "task_position", "true_task", "detected", "w1", "strength"},
+                 "true_task", data));
+  for (const auto& run : runs) {
+    for (const ConsolidationEvent& e : run.consolidations) {
+      CsvRow row = run_columns(run.spec);
+      row.add(static_cast<std::size_t>(e.step)).add(e.task + 1);
+      add_cycle(row, run, e.task, data).add(data.regimes[run.tasks[e.task]].config.name);
+      if (e.detected >= 0) {
+        row.add(static_cast<std::size_t>(e.detected));
+      } else {
+        row.add("");
+      }
+      csv.add(row.add_or_blank(e.w1).add(e.strength));
+    }
+  }
+  return csv.text();
+}
+
+std::string detection_csv(const std::vector<RunResult>& runs, const ExperimentData& data) {
+  CsvTable csv({"method", "lambda", "seed", "detections", "boundaries", "found", "missed", "false_alarms", "mean_delay",
+                "max_delay"});
+  for (const auto& run : runs) {
+    if (!has_detections(run)) continue;
+    const DetectionStats d = detection_stats(run, data.protocol);
+    csv.add(run_columns(run.spec)
+                .add(d.detections)
+                .add(d.boundaries)
+                .add(d.found)
+                .add(d.missed())
+                .add(d.false_alarms)
+                .add_or_blank(d.mean_delay)
+                .add_or_blank(d.max_delay));
+  }
+  return csv.text();
+}
+
+std::string cycle_metrics_csv(const std::vector<RunResult>& runs, const ExperimentData& data) {
+  CsvTable csv({"method", "lambda", "seed", "cycle", "task", "forgetting", "relearn_steps"});
+  for (const auto& run : runs) {
+    for (const CycleReturn& r : cycle_returns(run, data)) {
+      csv.add(run_columns(run.spec)
+                  .add(r.cycle)
+                  .add(data.regimes[run.tasks[r.position]].config.name)
+                  .add(r.forgetting)
+                  .add_or_blank(r.relearn_steps));
     }
   }
   return csv.text();

@@ -21,6 +21,19 @@ std::string task_metrics_csv(const std::vector<RunResult>& runs, const Experimen
 // method × λ × metric (× trained_through × task); a metric defined for no seed has no row.
 std::string summary_csv(const std::vector<RunResult>& runs, const ExperimentData& data, double sp_alpha);
 
+// The non-stationary protocols' files (DESIGN §10), written when Config::nonstationary():
+// online_metrics.csv: per run the online reward over the training stream (mean per step and
+// 1 − normalized regret against the oracle of the samples served) with the sums behind them;
+std::string online_metrics_csv(const std::vector<RunResult>& runs);
+// consolidations.csv: every consolidation (step, task position and true task, the step a
+// detector fired or blank, the W1 and strength that follow);
+std::string consolidations_csv(const std::vector<RunResult>& runs, const ExperimentData& data);
+// detection.csv: per run with detections, against the true boundaries (stream_metrics.hpp);
+std::string detection_csv(const std::vector<RunResult>& runs, const ExperimentData& data);
+// cycle_metrics.csv (cyclic): per task and cycle ≥ 2, forgetting since the previous visit and
+// the env steps to get back to that visit's R.
+std::string cycle_metrics_csv(const std::vector<RunResult>& runs, const ExperimentData& data);
+
 // The runs of a run matrix (or shard): method, lambda, seed, run (its checkpoint folder).
 std::string run_list_csv(const std::vector<RunSpec>& specs);
 // runs.csv: method, lambda, seed, status (complete | failed | interrupted), tasks_done, error.
@@ -33,12 +46,15 @@ std::string ablation_table(const std::vector<RunResult>& runs, double sp_alpha);
 // plant.csv (the open-cycle plant): the mean output of each evaluation R[j][k] on the eval
 // split, beside the oracle's net power.
 std::string plant_csv(const std::vector<RunResult>& runs, const ExperimentData& data);
+// `cycle` > 0: the row's cycle under `cyclic`, in a `cycle` column (the *_header functions').
 void append_plant_rows(std::string& csv, const RunSpec& spec, const std::string& trained_through,
-                       const std::vector<PlantMeans>& plant, const ExperimentData& data);
+                       const std::vector<PlantMeans>& plant, const ExperimentData& data, std::size_t cycle = 0);
+std::string plant_header(const ExperimentData& data);
+std::string rewards_header(const ExperimentData& data);
 extern const char* const kPlantHeader;
 // The rows of rewards.csv for one evaluation (used by `eval` too).
 void append_reward_rows(std::string& csv, const RunSpec& spec, const std::string& trained_through,
-                        const std::vector<double>& rewards, const ExperimentData& data);
+                        const std::vector<double>& rewards, const ExperimentData& data, std::size_t cycle = 0);
 extern const char* const kRewardsHeader;
 
 }  // namespace otec

@@ -1,6 +1,7 @@
 #include "core/experiment/results_io.hpp"
 
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <tuple>
@@ -143,6 +144,8 @@ void read_curves(const CsvFile& csv, const ExperimentData& data, const std::map<
                  std::vector<RunResult>& runs) {
   const std::size_t training_col = csv.column("training_task"), step_col = csv.column("step");
   const std::size_t eval_col = csv.column("eval_task"), reward_col = csv.column("avg_reward");
+  const bool cycles = data.protocol.passes > 1;
+  const std::size_t cycle_col = cycles ? csv.column("cycle") : 0;
   for (std::size_t r = 0; r < csv.rows(); ++r) {
     const auto it = index.find(run_key(csv, r));
     if (it == index.end()) {
@@ -154,7 +157,11 @@ void read_curves(const CsvFile& csv, const ExperimentData& data, const std::map<
     const std::size_t eval = regime_at(csv, r, eval_col, data);
     if (run.curve.empty() || run.curve.back().rewards.size() == data.regimes.size()) {
       std::size_t task = 0;
-      while (task < run.tasks.size() && run.tasks[task] != training) ++task;
+      const auto cycle = cycles ? static_cast<std::size_t>(csv.integer(r, cycle_col)) : 1;
+      while (task < run.tasks.size() && (run.tasks[task] != training ||
+                                         (cycles && cycle_of(task, run.tasks.size(), data.protocol.passes) != cycle))) {
+        ++task;
+      }
       if (task == run.tasks.size()) {
         throw InputError(csv.source() + ":" + std::to_string(r + 2) + ": training task not trained by this run");
       }
@@ -168,6 +175,35 @@ void read_curves(const CsvFile& csv, const ExperimentData& data, const std::map<
   }
 }
 
+// online_metrics.csv: one row per run, the sums behind the online reward.
+void read_online(const CsvFile& csv, const std::map<RunKey, std::size_t>& index, std::vector<RunResult>& runs) {
+  for (std::size_t r = 0; r < csv.rows(); ++r) {
+    const auto it = index.find(run_key(csv, r));
+    if (it == index.end()) continue;  // a run that did not complete
+    StreamTotals& t = runs[it->second].online;
+    t.steps = csv.integer(r, csv.column("steps"));
+    t.reward = csv.number(r, csv.column("reward_sum"));
+    t.oracle = csv.number(r, csv.column("oracle_sum"));
+    t.random = csv.number(r, csv.column("random_sum"));
+  }
+}
+
+// consolidations.csv: per run, every consolidation in order.
+void read_consolidations(const CsvFile& csv, const std::map<RunKey, std::size_t>& index, std::vector<RunResult>& runs) {
+  const std::size_t detected_col = csv.column("detected"), w1_col = csv.column("w1");
+  for (std::size_t r = 0; r < csv.rows(); ++r) {
+    const auto it = index.find(run_key(csv, r));
+    if (it == index.end()) continue;
+    ConsolidationEvent e;
+    e.step = csv.integer(r, csv.column("step"));
+    e.task = static_cast<std::size_t>(csv.integer(r, csv.column("task_position")) - 1);
+    e.detected = csv.text(r, detected_col).empty() ? -1 : csv.integer(r, detected_col);
+    e.w1 = csv.text(r, w1_col).empty() ? std::numeric_limits<double>::quiet_NaN() : csv.number(r, w1_col);
+    e.strength = csv.number(r, csv.column("strength"));
+    runs[it->second].consolidations.push_back(e);
+  }
+}
+
 }  // namespace
 
 ResultSet load_results(const std::filesystem::path& dir) {
@@ -178,11 +214,16 @@ ResultSet load_results(const std::filesystem::path& dir) {
   set.regimes_text = read_text(dir / "regimes.csv");
   set.regimes = read_regimes(CsvFile::parse(set.regimes_text, (dir / "regimes.csv").string()));
   set.reference = reference_of(set.regimes);
+  set.reference.protocol = protocol_of(set.config);
   std::map<RunKey, std::size_t> index;
   set.runs = read_rewards(CsvFile::read(dir / "rewards.csv"), set.reference, index);
   read_curves(CsvFile::read(dir / "learning_curves.csv"), set.reference, index, set.runs);
   if (!set.reference.oracle_net_kw.empty())
     read_plant(CsvFile::read(dir / "plant.csv"), set.reference, index, set.runs);
+  if (set.reference.protocol.nonstationary) {
+    read_online(CsvFile::read(dir / "online_metrics.csv"), index, set.runs);
+    read_consolidations(CsvFile::read(dir / "consolidations.csv"), index, set.runs);
+  }
   return set;
 }
 
@@ -208,6 +249,12 @@ void write_result_files(const std::filesystem::path& out, const std::string& con
   write_file_atomically(out / "task_metrics.csv", task_metrics_csv(complete, data));
   write_file_atomically(out / "summary.csv", summary_csv(complete, data, sp_alpha));
   if (!data.oracle_net_kw.empty()) write_file_atomically(out / "plant.csv", plant_csv(complete, data));
+  if (data.protocol.nonstationary) {
+    write_file_atomically(out / "online_metrics.csv", online_metrics_csv(complete));
+    write_file_atomically(out / "consolidations.csv", consolidations_csv(complete, data));
+    if (data.protocol.detects) write_file_atomically(out / "detection.csv", detection_csv(complete, data));
+    if (data.protocol.passes > 1) write_file_atomically(out / "cycle_metrics.csv", cycle_metrics_csv(complete, data));
+  }
   write_file_atomically(out / "runs.csv", runs_csv(runs));
 }
 

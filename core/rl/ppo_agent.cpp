@@ -34,7 +34,8 @@ PpoAgent::PpoAgent(int observation_size, const NetworkConfig& network, const Ppo
   network_.initialize(params_.data(), network.log_std_init, init_rng);
 }
 
-void PpoAgent::start_task(OtecEnv& env) {
+template <class Env>
+void PpoAgent::start_task(Env& env) {
   last_obs_ = env.reset();
   last_episode_start_ = true;
 }
@@ -44,7 +45,8 @@ float PpoAgent::value_of(const float* observation) {
   return network_.critic().forward(params_.data() + network_.critic_offset(), step_obs_, step_critic_ws_)(0, 0);
 }
 
-void PpoAgent::collect_rollout(OtecEnv& env) {
+template <class Env>
+void PpoAgent::collect_rollout(Env& env) {
   const auto gamma = static_cast<float>(config_.gamma);
   const float* log_std = params_.data() + network_.log_std_offset();
   for (Eigen::Index step = 0; step < buffer_.size(); ++step) {
@@ -119,9 +121,10 @@ UpdateStats PpoAgent::update(Regularizer* regularizer) {
   return stats;
 }
 
-void PpoAgent::train_task(OtecEnv& env, long timesteps, Regularizer* regularizer,
-                          const std::function<void(long)>& after_rollout) {
-  start_task(env);
+template <class Env>
+void PpoAgent::train_task(Env& env, long timesteps, Regularizer* regularizer,
+                          const std::function<void(long)>& after_rollout, bool reset) {
+  if (reset) start_task(env);
   long done = 0;
   while (done < timesteps) {
     collect_rollout(env);
@@ -130,6 +133,13 @@ void PpoAgent::train_task(OtecEnv& env, long timesteps, Regularizer* regularizer
     if (after_rollout) after_rollout(done);
   }
 }
+
+template void PpoAgent::start_task(OtecEnv&);
+template void PpoAgent::start_task(RegimeStream&);
+template void PpoAgent::collect_rollout(OtecEnv&);
+template void PpoAgent::collect_rollout(RegimeStream&);
+template void PpoAgent::train_task(OtecEnv&, long, Regularizer*, const std::function<void(long)>&, bool);
+template void PpoAgent::train_task(RegimeStream&, long, Regularizer*, const std::function<void(long)>&, bool);
 
 Eigen::MatrixXf PpoAgent::deterministic_actions(const Eigen::Ref<const Eigen::MatrixXf>& observations) const {
   MlpWorkspace<float> ws(network_.actor().shape(), observations.cols());

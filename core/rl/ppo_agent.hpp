@@ -10,6 +10,7 @@
 #include "core/cl/regularizer.hpp"
 #include "core/common/rng.hpp"
 #include "core/env/otec_env.hpp"
+#include "core/env/regime_stream.hpp"
 #include "core/nn/adam.hpp"
 #include "core/rl/actor_critic.hpp"
 #include "core/rl/ppo_loss.hpp"
@@ -24,6 +25,7 @@ enum RngStream : std::uint64_t {
   kActionStream = 1,
   kMinibatchStream = 2,
   kFisherStream = 3,
+  kMixingStream = 4,  // the gradual protocol's draws of which regime serves a step
   kMemoryStream = 1000
 };
 
@@ -52,8 +54,10 @@ class PpoAgent {
   const Adam& optimizer() const { return adam_; }
   const PpoConfig& config() const { return config_; }
 
-  // Resets the env (SB3 resets at every learn(): a task switch).
-  void start_task(OtecEnv& env);
+  // Resets the env (SB3 resets at every learn(): a task switch). `Env` is an OtecEnv or a
+  // RegimeStream (the protocols' training stream); both are instantiated in ppo_agent.cpp.
+  template <class Env>
+  void start_task(Env& env);
   // Where the current environment's episode stands: what a rollout continues from. The
   // multitask reference keeps one per environment and switches between them.
   struct EnvCursor {
@@ -65,13 +69,16 @@ class PpoAgent {
     last_obs_ = cursor.observation;
     last_episode_start_ = cursor.episode_start;
   }
-  void collect_rollout(OtecEnv& env);
+  template <class Env>
+  void collect_rollout(Env& env);
   UpdateStats update(Regularizer* regularizer);
 
   // Trains until at least `timesteps` env steps, in whole rollouts; calls `after_rollout`
-  // with the steps done so far after each update.
-  void train_task(OtecEnv& env, long timesteps, Regularizer* regularizer,
-                  const std::function<void(long)>& after_rollout);
+  // with the steps done so far after each update. `reset`: start a new episode first (else
+  // the rollouts continue the stream where the last one stopped: gradual shifts).
+  template <class Env>
+  void train_task(Env& env, long timesteps, Regularizer* regularizer, const std::function<void(long)>& after_rollout,
+                  bool reset = true);
 
   // Mean actions (act × n) for observations (obs × n): the deterministic policy.
   Eigen::MatrixXf deterministic_actions(const Eigen::Ref<const Eigen::MatrixXf>& observations) const;

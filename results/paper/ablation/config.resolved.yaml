@@ -130,7 +130,18 @@ bc:
   memory_per_task: 256
 agem:
   memory_per_task: 256
+cl:
+  consolidate: "boundary"
+  consolidate_every: 3072
+  lambda_schedule: "constant"
+  detector:
+    delta: 0.1
+    threshold: 25
+    min_gap: 512
 experiment:
+  protocol: "sequential"
+  transition_steps: 1024
+  cycles: 3
   timesteps_per_task: 3000
   seeds: [42, 43, 44, 45, 46]
   methods: [ppo_ewc]
