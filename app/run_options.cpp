@@ -124,11 +124,11 @@ void add_run_selection_options(CLI::App& sub, RunSelection& selection, bool with
 }
 
 void apply_run_selection(const RunSelection& selection, Config& config) {
-  if (!selection.methods.empty()) {
-    config.experiment.methods = parse_methods(selection.methods, method_names());
-    const std::string problem = protocol_method_problem(config.experiment);
-    if (!problem.empty()) throw InputError("--methods: " + problem);
-  }
+  if (!selection.methods.empty()) config.experiment.methods = parse_methods(selection.methods, method_names());
+  // After --methods: a config listing the references may still run its other methods under a protocol.
+  const std::string problem = protocol_method_problem(config.experiment);
+  if (!problem.empty())
+    throw InputError((selection.methods.empty() ? "experiment.methods: " : "--methods: ") + problem);
   if (!selection.lambdas.empty()) config.experiment.lambda = parse_lambdas(selection.lambdas);
   if (!selection.seeds.empty()) config.experiment.seeds = parse_seeds(selection.seeds);
 }

@@ -39,6 +39,21 @@ std::vector<std::size_t> task_order(const ExperimentData& data, const std::strin
   return order;
 }
 
+// The shift schedule at known boundaries: W1 and the factor on λ after each task (the λ of
+// each run is the factor times its own; consolidations.csv has them all).
+void log_shift_schedule(const Config& config, const ExperimentData& data, const std::vector<std::size_t>& tasks) {
+  const std::vector<double> w1 = boundary_distances(config, data, tasks);
+  if (w1.empty()) return;
+  double sum = 0.0;
+  for (double w : w1) sum += w;
+  const double mean = sum / static_cast<double>(w1.size());
+  for (std::size_t j = 0; j < w1.size(); ++j) {
+    spdlog::info("λ schedule shift: {} → {}: W1(ΔT̂) = {:.4f}, λ × {:.3f} while training task {}",
+                 data.regimes[tasks[j]].config.name, data.regimes[tasks[j + 1]].config.name, w1[j],
+                 mean > 0.0 ? w1[j] / mean : 1.0, j + 2);
+  }
+}
+
 // One line per finished task per run, with elapsed time and an ETA.
 class Progress {
  public:
@@ -96,8 +111,9 @@ std::vector<std::optional<ResumePoint>> find_resume_points(const std::filesystem
   std::vector<std::optional<ResumePoint>> points(specs.size());
   for (std::size_t i = 0; i < specs.size(); ++i) {
     for (std::size_t j = tasks.size(); j-- > 0;) {
+      const std::size_t cycle = data.protocol.passes > 1 ? cycle_of(j, tasks.size(), data.protocol.passes) : 0;
       const auto path =
-          staging / run_directory_name(specs[i]) / ("after_" + data.regimes[tasks[j]].config.name + ".nc");
+          staging / run_directory_name(specs[i]) / checkpoint_file_name(data.regimes[tasks[j]].config.name, cycle);
       if (!std::filesystem::exists(path)) continue;
       const Checkpoint c = read_checkpoint(path);
       if (c.config_yaml != config_yaml) {
@@ -220,6 +236,7 @@ SweepOutcome run_sweep_command(const SweepOptions& options, const std::string& d
   const ExperimentData& data = outcome.data;
   outcome.tasks = training_order(config, task_order(data, options.tasks));
   const int threads = thread_count(options.selection);
+  log_shift_schedule(config, data, outcome.tasks);
 
   CheckpointStaging staging(out, options.resume);
   const auto resume = options.resume ? find_resume_points(staging.directory(), specs, outcome.tasks, data, config_yaml)

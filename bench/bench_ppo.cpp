@@ -112,6 +112,77 @@ void BM_SecondTask(benchmark::State& state) {
 }
 BENCHMARK(BM_SecondTask)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
+// One env step alone, range(0) = 0 OtecEnv, 1 the protocols' stream abrupt (sequential,
+// cyclic), 2 the stream within a gradual transition (a draw per step): what the stream adds
+// to the step that a rollout's network forward passes dwarf.
+void BM_EnvStep(benchmark::State& state) {
+  const Config& config = paper_config();
+  const ExperimentData& data = paper_data();
+  const float action[3] = {0.3F, -0.2F, 0.6F};
+  double sum = 0;
+  if (state.range(0) == 0) {
+    OtecEnv env(data.train[0], config.env);
+    env.reset();
+    for (auto _ : state) {
+      const StepResult r = env.step(action);
+      if (r.truncated) env.reset();
+      sum += r.reward;
+    }
+  } else {
+    const long transition = state.range(0) == 2 ? 1L << 40 : 0;  // the whole run inside the ramp
+    RegimeStream stream(data.train, config.env, {{0, 1}, 1L << 41, transition}, Rng(42, kMixingStream));
+    stream.begin_task(0);
+    stream.reset();
+    for (auto _ : state) {
+      const StepResult r = stream.step(action);
+      if (r.truncated) stream.reset();
+      sum += r.reward;
+      if (stream.log().size() >= 256) stream.clear_log();  // as a rollout's end does
+    }
+  }
+  benchmark::DoNotOptimize(sum);
+  const char* const names[] = {"OtecEnv", "stream, abrupt", "stream, gradual"};
+  state.SetLabel(names[state.range(0)]);
+}
+BENCHMARK(BM_EnvStep)->DenseRange(0, 2);
+
+// A whole PPO+EWC run (λ = 5000) over T1→T4 as run_protocol trains it, under range(0) = 0 the
+// sequential protocol, 1 gradual (1024-step transitions), 2 cyclic (2 cycles: twice the steps),
+// 3 detected boundaries with the shift schedule: the env steps per second say what a protocol
+// costs per step (the stream's draws, the online sums, the detector), beside the training.
+void BM_ProtocolRun(benchmark::State& state) {
+  Config config = paper_config();
+  const char* const names[] = {"sequential", "gradual", "cyclic", "detected+shift"};
+  switch (state.range(0)) {
+    case 1:
+      config.experiment.protocol = "gradual";
+      break;
+    case 2:
+      config.experiment.protocol = "cyclic";
+      config.experiment.cycles = 2;
+      break;
+    case 3:
+      config.cl.consolidate = "detected";
+      config.cl.lambda_schedule = "shift";
+      break;
+    default:
+      break;
+  }
+  const ExperimentData data = prepare_experiment(config);
+  const std::vector<std::size_t> tasks = training_order(config, {0, 1, 2, 3});
+  const RunSpec spec{"ppo_ewc", 5000.0, 42};
+  double steps = 0;
+  for (auto _ : state) {
+    Ewc regularizer(spec.lambda, config.ewc);
+    const RunResult run = run_protocol(config, data, spec, tasks, &regularizer, {});
+    if (!run.complete()) state.SkipWithError(run.error.c_str());
+    steps += static_cast<double>(run.run_steps);
+  }
+  state.SetLabel(names[state.range(0)]);
+  state.counters["env_steps/s"] = benchmark::Counter(steps, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_ProtocolRun)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();

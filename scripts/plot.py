@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Figures of the paper (Figs. 6-9, a Table IV bar chart) and of the method family from otec-crl's CSVs.
+"""Figures of the paper (Figs. 6-9, a Table IV bar chart), of the method family and of the non-stationary stream from otec-crl's CSVs.
 
 Reads only the CSVs that `otec-crl train` (RESULTS) and `otec-crl ablate` (RESULTS/ablation,
 optional) write, and writes PNGs into RESULTS (or --out). Runs headless (Agg backend).
@@ -298,11 +298,73 @@ def plant_net_kw(results, regimes, out):
     return save(fig, out, "plant_net_kw.png")
 
 
+def config_value(results, key):
+    """A top-level-section scalar of config.resolved.yaml (`  key: value`), without a YAML parser."""
+    with open(os.path.join(results, "config.resolved.yaml")) as f:
+        for line in f:
+            stripped = line.strip()
+            if stripped.startswith(key + ":"):
+                return stripped.split(":", 1)[1].strip().strip('"')
+    return None
+
+
+def stream_curves(results, regimes, out):
+    """Learning curves across the whole training stream (normalized score on every regime, mean
+    over seeds) per method, the true task boundaries and the first seed's detections marked."""
+    online = os.path.join(results, "online_metrics.csv")
+    if not os.path.exists(online):
+        return None  # the paper's protocol
+    rows = read_csv(os.path.join(results, "learning_curves.csv"))
+    refs = {r["regime"]: (float(r["oracle_eval"]), float(r["random_eval"])) for r in read_csv(
+        os.path.join(results, "regimes.csv"))}
+    consolidations = read_csv(os.path.join(results, "consolidations.csv"))
+    groups = [g for g in groups_of(rows)]
+    transition = int(config_value(results, "transition_steps") or 0)
+    gradual = config_value(results, "protocol") == "gradual"
+    fig, axes = plt.subplots(len(groups), 1, figsize=(10, 2.3 * len(groups) + 0.6), sharex=True, squeeze=False)
+    for ax, (method, lam) in zip(axes[:, 0], groups):
+        mine = [r for r in rows if r["method"] == method and float(r["lambda"]) == lam]
+        seeds = sorted({r["seed"] for r in mine}, key=int)
+        # True boundaries: where the training position (cycle, task) changes, at the last
+        # evaluation of the task before (evaluations fall on rollout ends).
+        first = [r for r in mine if r["seed"] == seeds[0] and r["eval_task"] == regimes[0]]
+        boundaries = []
+        for before, after in zip(first, first[1:]):
+            if (before.get("cycle"), before["training_task"]) != (after.get("cycle"), after["training_task"]):
+                boundaries.append(int(before["step"]))
+        for k, regime in enumerate(regimes):
+            oracle, rnd = refs[regime]
+            by_step = defaultdict(list)
+            for r in mine:
+                if r["eval_task"] == regime:
+                    span = oracle - rnd
+                    by_step[int(r["step"])].append((float(r["avg_reward"]) - rnd) / span if span else 0.0)
+            steps = sorted(by_step)
+            ax.plot(steps, [np.mean(by_step[s]) for s in steps], lw=1.2, label=regime,
+                    color=plt.cm.viridis(k / max(1, len(regimes) - 1)))
+        for b in boundaries:
+            ax.axvline(b, color="black", lw=0.8)
+            if gradual and transition:
+                ax.axvspan(b - transition, b, color="grey", alpha=0.15, lw=0)
+        detected = [int(c["detected"]) for c in consolidations
+                    if c["method"] == method and float(c["lambda"]) == lam and c["seed"] == seeds[0] and c["detected"]]
+        for d in detected:
+            ax.axvline(d, color="#d62728", lw=0.8, ls="--")
+        title = "PPO" if method == "ppo" else f"{method} (λ = {lam:g})"
+        ax.set_title(title + (f"; dashed: detections (seed {seeds[0]})" if detected else ""), fontsize=9)
+        ax.set_ylabel("normalized", fontsize=8)
+    axes[0, 0].legend(fontsize=7, ncol=len(regimes), loc="lower right")
+    axes[-1, 0].set_xlabel("env steps of the run (solid: true task boundaries"
+                           + ("; shaded: gradual transitions" if gradual else "") + ")")
+    return save(fig, out, "stream_curves.png")
+
+
 def main(argv):
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("results", help="a train output directory, e.g. results/paper")
     parser.add_argument("--ablation", help="an ablate output directory (default: RESULTS/ablation if present)")
     parser.add_argument("--out", help="where to write the PNGs (default: RESULTS)")
+    parser.add_argument("--figures", help="only these figures, comma-separated file stems (e.g. stream_curves)")
     args = parser.parse_args(argv)
     out = args.out or args.results
     ablation = args.ablation
@@ -311,16 +373,24 @@ def main(argv):
     try:
         os.makedirs(out, exist_ok=True)
         regimes = regimes_of(args.results)
-        written = [
-            fig6_learning_curves(args.results, regimes, out),
-            fig_matrix(args.results, regimes, out, "ppo", "fig7_matrix_ppo.png", "Fig. 7 — forgetting matrix"),
-            fig_matrix(args.results, regimes, out, "ppo_ewc", "fig8_matrix_ppo_ewc.png", "Fig. 8 — retention matrix"),
-            fig9_stability_plasticity(args.results, ablation, out),
-            table4_bars(args.results, regimes, out),
-            methods_stability_plasticity(args.results, out),
-            methods_metrics(args.results, out),
-            plant_net_kw(args.results, regimes, out),
-        ]
+        figures = OrderedDict([
+            ("fig6_learning_curves", lambda: fig6_learning_curves(args.results, regimes, out)),
+            ("fig7_matrix_ppo", lambda: fig_matrix(args.results, regimes, out, "ppo", "fig7_matrix_ppo.png",
+                                                   "Fig. 7 — forgetting matrix")),
+            ("fig8_matrix_ppo_ewc", lambda: fig_matrix(args.results, regimes, out, "ppo_ewc",
+                                                       "fig8_matrix_ppo_ewc.png", "Fig. 8 — retention matrix")),
+            ("fig9_stability_plasticity", lambda: fig9_stability_plasticity(args.results, ablation, out)),
+            ("table4_rewards", lambda: table4_bars(args.results, regimes, out)),
+            ("methods_stability_plasticity", lambda: methods_stability_plasticity(args.results, out)),
+            ("methods_metrics", lambda: methods_metrics(args.results, out)),
+            ("plant_net_kw", lambda: plant_net_kw(args.results, regimes, out)),
+            ("stream_curves", lambda: stream_curves(args.results, regimes, out)),
+        ])
+        wanted = args.figures.split(",") if args.figures else list(figures)
+        unknown = [w for w in wanted if w not in figures]
+        if unknown:
+            raise InputError(f"--figures: unknown {', '.join(unknown)} (known: {', '.join(figures)})")
+        written = [figures[name]() for name in wanted]
     except (InputError, KeyError, ValueError) as e:
         print(f"plot.py: error: {e}", file=sys.stderr)
         return 2

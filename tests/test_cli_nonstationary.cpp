@@ -72,6 +72,11 @@ TEST_CASE("cyclic: R after every task of every cycle, a cycle column, and the cy
   CHECK(lines(returns).front() == "method,lambda,seed,cycle,task,forgetting,relearn_steps");
   CHECK(lines(returns).size() == 1 + 2 * 2 * 4);
   CHECK(lines(slurp(fs::path(out) / "consolidations.csv")).size() == 1 + 3 * 4);  // ppo_ewc at every task end
+  // One checkpoint per task position: the cycle names it.
+  for (int cycle = 1; cycle <= 3; ++cycle) {
+    CHECK(
+        fs::exists(fs::path(out) / "checkpoints/ppo_ewc_l30_s1" / ("after_T4_cycle" + std::to_string(cycle) + ".nc")));
+  }
   const std::string summary = slurp(fs::path(out) / "summary.csv");
   CHECK(summary.find(",relearn_steps,") != std::string::npos);
   CHECK(summary.find(",online_normalized,") != std::string::npos);
@@ -79,6 +84,10 @@ TEST_CASE("cyclic: R after every task of every cycle, a cycle column, and the cy
   const auto report = run_cli("-q report " + out);
   INFO(report.err);
   CHECK(report.status == 0);
+  const std::string md = slurp(fs::path(out) / "report.md");
+  CHECK(md.find("### Stream — the non-stationary protocol") != std::string::npos);
+  CHECK(md.find("Protocol `cyclic` (3 cycles)") != std::string::npos);
+  CHECK(md.find("| PPO+EWC λ = 30 | 3 | ") != std::string::npos);  // the cycle table's row for cycle 3
 }
 
 TEST_CASE("consolidating every N env steps is consolidating at the known boundaries", "[cli][nonstationary]") {
@@ -155,7 +164,9 @@ TEST_CASE("interrupt → --resume gives the uninterrupted bytes under every prot
     const auto full = run_cli(train + whole);
     INFO(full.err);
     REQUIRE(full.status == 0);
-    const std::string marker = cut + "/.checkpoints.partial/ppo_si_l100_s3/after_T1.nc";
+    const bool cyclic = protocol.find("cyclic") != std::string::npos;
+    const std::string marker =
+        cut + "/.checkpoints.partial/ppo_si_l100_s3/" + (cyclic ? "after_T1_cycle1.nc" : "after_T1.nc");
     const auto first = otec::test::interrupt_when(train + cut, marker, "INT");
     INFO(first.err);
     REQUIRE(first.status == 130);
@@ -191,4 +202,27 @@ TEST_CASE("bad protocol settings are input errors naming the key", "[cli][nonsta
   otec::test::expect_input_error(
       run_cli("-q train " + kSmoke + " --set cl.detector.threshold=0 --out " + dir.file("x")), "cl.detector.threshold");
   CHECK_FALSE(fs::exists(dir.path() / "x"));
+}
+
+TEST_CASE("configs/nonstationary.yaml reproduces committed settings of results/nonstationary byte for byte",
+          "[paper][cli][nonstationary]") {
+  TempDir dir;
+  const std::string config = std::string(OTEC_SOURCE_DIR) + "/configs/nonstationary.yaml";
+  const fs::path committed = std::string(OTEC_SOURCE_DIR) + "/results/nonstationary";
+  // Two of the script's settings (the others take longer; the script rewrites them all).
+  const std::pair<const char*, const char*> settings[] = {
+      {"gradual", " --set experiment.protocol=gradual"},
+      {"detected_shift", " --set cl.consolidate=detected --methods ppo_ewc --set cl.lambda_schedule=shift"}};
+  for (const auto& [name, flags] : settings) {
+    const auto r = run_cli("-q train " + config + flags + " --out " + dir.file(name));
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    std::vector<std::string> files(std::begin(otec::test::kResultFiles), std::end(otec::test::kResultFiles));
+    files.insert(files.end(), {"online_metrics.csv", "consolidations.csv"});
+    if (std::string(name) == "detected_shift") files.emplace_back("detection.csv");
+    for (const auto& file : files) {
+      INFO((committed / name / file).string() << " (regenerate with scripts/reproduce_nonstationary.sh)");
+      CHECK(slurp(dir.path() / name / file) == slurp(committed / name / file));
+    }
+  }
 }

@@ -10,11 +10,13 @@
 
 namespace otec {
 
-// `cl.detector`: the Page–Hinkley test on the raw window-mean SST (°C) of the served samples.
+// `cl.detector`: the Page–Hinkley test on the raw window-mean SST (°C) of the served samples. The
+// defaults found every boundary of the paper regimes with no false alarm, sequential and gradual,
+// on seed 100 (README, "Non-stationary protocols").
 struct DetectorConfig {
-  double delta = 0.1;       // tolerated drift of the mean per sample, °C
-  double threshold = 25.0;  // cumulative deviation that signals a change, °C
-  int min_gap = 512;        // samples after an alarm during which the detector stays quiet
+  double delta = 1.5;        // tolerated drift of the mean per sample, °C
+  double threshold = 200.0;  // cumulative deviation that signals a change, °C
+  int min_gap = 512;         // samples after an alarm during which the detector stays quiet
 };
 
 struct ConsolidationConfig {

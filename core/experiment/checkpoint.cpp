@@ -64,6 +64,7 @@ class NcWriter {
   void put(int var, const double* data) { ok(nc_put_var_double(id_, var, data), path_, "data"); }
   void put(int var, const long long* data) { ok(nc_put_var_longlong(id_, var, data), path_, "data"); }
   void put(int var, const int* data) { ok(nc_put_var_int(id_, var, data), path_, "data"); }
+  void put(int var, const char* data) { ok(nc_put_var_text(id_, var, data), path_, "data"); }
   // The finished file's bytes.
   std::string close() {
     NC_memio memory{};
@@ -86,8 +87,13 @@ std::string run_directory_name(const RunSpec& spec) {
   return spec.method + "_l" + format_double(spec.lambda) + "_s" + std::to_string(spec.seed);
 }
 
+std::string checkpoint_file_name(const std::string& regime, std::size_t cycle) {
+  return "after_" + regime + (cycle > 0 ? "_cycle" + std::to_string(cycle) : std::string()) + ".nc";
+}
+
 Checkpoint make_checkpoint(const TaskSnapshot& t, const ExperimentData& data, const std::string& config_yaml) {
   Checkpoint c;
+  if (data.protocol.passes > 1) c.cycle = cycle_of(t.task, t.history.tasks.size(), data.protocol.passes);
   c.method = t.spec.method;
   c.lambda = t.spec.lambda;
   c.seed = t.spec.seed;
@@ -199,7 +205,12 @@ std::string netcdf_bytes(const std::string& path, const Checkpoint& c) {
     nc.integer("run_steps", c.run_steps);
     nc.integer("last_eval", c.last_eval);
     nc.text(NC_GLOBAL, "method_state", join(state_names, ","));
-    if (!c.protocol_state.empty()) nc.text(NC_GLOBAL, "protocol_state", c.protocol_state);
+    // A variable, not an attribute: the detector's windows can outgrow an HDF5 attribute.
+    const int v_protocol =
+        c.protocol_state.empty()
+            ? -1
+            : nc.var("protocol_state", NC_CHAR, {nc.dim("protocol_state_length", c.protocol_state.size())},
+                     "training stream and consolidation schedule (DESIGN §10), for --resume");
     nc.text(NC_GLOBAL, "Conventions", "otec-crl checkpoint");
     nc.end_definitions();
     nc.put(v_params, c.parameters.data());
@@ -207,6 +218,7 @@ std::string netcdf_bytes(const std::string& path, const Checkpoint& c) {
     nc.put(v_m, c.adam_m.data());
     nc.put(v_v, c.adam_v.data());
     for (std::size_t i = 0; i < v_state.size(); ++i) nc.put(v_state[i], c.method_state[i].values.data());
+    if (v_protocol >= 0) nc.put(v_protocol, c.protocol_state.data());
     if (!c.anchors.empty()) {
       Eigen::MatrixXf fisher(c.parameters.size(), static_cast<Eigen::Index>(c.anchors.size()));
       Eigen::MatrixXf anchor(c.parameters.size(), static_cast<Eigen::Index>(c.anchors.size()));
@@ -274,7 +286,7 @@ std::filesystem::path CheckpointWriter::write(const Checkpoint& c) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw RunError("cannot create " + dir.string() + ": " + ec.message());
-  auto path = dir / ("after_" + c.trained_through + ".nc");
+  auto path = dir / checkpoint_file_name(c.trained_through, c.cycle);
   write_checkpoint(path, c);
   return path;
 }
@@ -320,6 +332,17 @@ class CheckpointReader {
     return *v;
   }
   bool has_variable(const char* name) const { return file_.find_variable(name).has_value(); }
+  // A character variable's text; "" when absent.
+  std::string optional_text_variable(const char* name) const {
+    const auto id = file_.find_variable(name);
+    if (!id) return "";
+    const auto dims = file_.variable_dimensions(*id);
+    if (file_.variable_type(*id) != NC_CHAR || dims.size() != 1) fail("variable " + std::string(name) + " is no text");
+    std::string text(dims.front().length, '\0');
+    if (nc_get_var_text(file_.id(), *id, text.data()) != NC_NOERR)
+      fail("variable " + std::string(name) + " unreadable");
+    return text;
+  }
   // "" when the attribute is absent (checkpoints written before it existed).
   std::string optional_text(const char* name) const { return file_.text_attribute(NC_GLOBAL, name).value_or(""); }
   Eigen::VectorXf floats(const char* name, Eigen::Index expected) const {
@@ -426,7 +449,7 @@ Checkpoint read_checkpoint(const std::filesystem::path& path) {
   c.task_order = split_names(order);
   c.run_steps = static_cast<long>(in.integer("run_steps"));
   c.last_eval = static_cast<long>(in.integer("last_eval"));
-  c.protocol_state = in.optional_text("protocol_state");
+  c.protocol_state = in.optional_text_variable("protocol_state");
   const std::size_t regimes = c.regime_names.size();
   const std::vector<double> rewards = in.doubles("rewards");
   if (regimes == 0 || rewards.size() != c.task_order.size() * regimes || c.task_index < 0 ||

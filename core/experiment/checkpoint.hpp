@@ -26,6 +26,7 @@ struct Checkpoint {
   int seed = 0;
   int task_index = 0;           // 0-based position in training order
   std::string trained_through;  // the regime just trained
+  std::size_t cycle = 0;        // under `cyclic` the cycle of task_index (names the file; not stored)
   int observation_size = 0;
   int action_size = 0;
   NetworkConfig network;
@@ -50,6 +51,9 @@ struct Checkpoint {
 
 // "<method>_l<λ>_s<seed>", the run's checkpoint directory name.
 std::string run_directory_name(const RunSpec& spec);
+// "after_<regime>.nc", or under `cyclic` (cycle > 0) "after_<regime>_cycle<cycle>.nc": the
+// checkpoint of one task position, in the run's directory.
+std::string checkpoint_file_name(const std::string& regime, std::size_t cycle);
 
 Checkpoint make_checkpoint(const TaskSnapshot& snapshot, const ExperimentData& data, const std::string& config_yaml);
 

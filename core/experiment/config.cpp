@@ -140,13 +140,6 @@ void validate_learning(const Config& c, const Checker& check) {
                 "experiment.transition_steps",
                 "must lie in 1.." + std::to_string(task_steps) + " (the env steps of a task), got " +
                     std::to_string(e.transition_steps));
-  if (e.protocol != "sequential") {
-    for (const auto& m : e.methods) {
-      check.require(!method_info(m).fresh_per_task && !method_info(m).round_robin, "experiment.methods",
-                    "the reference " + m +
-                        " is defined for the sequential protocol only (experiment.protocol: " + e.protocol + ")");
-    }
-  }
   const ConsolidationConfig& cl = c.cl;
   check.require(cl.consolidate_every >= 1, "cl.consolidate_every", "must be positive");
   check.require(cl.detector.delta >= 0 && std::isfinite(cl.detector.delta), "cl.detector.delta",

@@ -69,6 +69,16 @@ ExperimentData::Protocol protocol_of(const Config& config) {
   return p;
 }
 
+std::vector<double> boundary_distances(const Config& config, const ExperimentData& data,
+                                       const std::vector<std::size_t>& tasks) {
+  std::vector<double> distances;
+  if (!config.cl.shift_schedule() || !config.cl.at_boundaries()) return distances;
+  for (std::size_t j = 0; j + 1 < tasks.size(); ++j) {
+    distances.push_back(wasserstein_1d(data.train[tasks[j]].dt_hat, data.train[tasks[j + 1]].dt_hat));
+  }
+  return distances;
+}
+
 std::vector<std::size_t> training_order(const Config& config, const std::vector<std::size_t>& tasks) {
   std::vector<std::size_t> order;
   for (int c = 0; c < config.experiment.passes(); ++c) order.insert(order.end(), tasks.begin(), tasks.end());
@@ -165,17 +175,6 @@ class RoundRobin {
 }  // namespace
 
 namespace {
-
-// W1 between the train ΔT̂ of consecutive tasks (the shift schedule at known boundaries).
-std::vector<double> boundary_distances(const Config& config, const ExperimentData& data,
-                                       const std::vector<std::size_t>& tasks) {
-  std::vector<double> distances;
-  if (!config.cl.shift_schedule() || !config.cl.at_boundaries()) return distances;
-  for (std::size_t j = 0; j + 1 < tasks.size(); ++j) {
-    distances.push_back(wasserstein_1d(data.train[tasks[j]].dt_hat, data.train[tasks[j + 1]].dt_hat));
-  }
-  return distances;
-}
 
 // What a checkpoint keeps of a run's stream beyond the agent and the regularizer, one line each.
 std::string protocol_state(const RegimeStream& stream, const ConsolidationSchedule* schedule, const PpoAgent& agent,

@@ -113,6 +113,10 @@ struct ResumePoint {
 
 // The task order a run trains: `tasks` once, or `experiment.cycles` times under `cyclic`.
 std::vector<std::size_t> training_order(const Config& config, const std::vector<std::size_t>& tasks);
+// W1 between the train ΔT̂ of tasks j and j + 1 of `tasks`, for the shift schedule at known
+// boundaries (empty for any other cl setting).
+std::vector<double> boundary_distances(const Config& config, const ExperimentData& data,
+                                       const std::vector<std::size_t>& tasks);
 // The 1-based cycle of task position j when `tasks` of a run holds `passes` cycles.
 inline std::size_t cycle_of(std::size_t j, std::size_t task_count, int passes) {
   return j / (task_count / static_cast<std::size_t>(passes)) + 1;

@@ -13,6 +13,7 @@
 #include "core/experiment/continual_metrics.hpp"
 #include "core/experiment/metrics.hpp"
 #include "core/experiment/paper_reference.hpp"
+#include "core/experiment/stream_metrics.hpp"
 
 namespace otec {
 namespace {
@@ -363,6 +364,136 @@ std::string table9(const ResultSet& set) {
          t.markdown();
 }
 
+// The (method, λ) groups of a result set in run-matrix order.
+std::vector<std::pair<std::string, double>> group_keys(const ResultSet& set) {
+  std::vector<std::pair<std::string, double>> keys;
+  for (const auto& run : set.runs) {
+    const std::pair<std::string, double> key{run.spec.method, run.spec.lambda};
+    if (std::find(keys.begin(), keys.end(), key) == keys.end()) keys.push_back(key);
+  }
+  return keys;
+}
+
+std::string group_label(const std::string& method, double lambda) {
+  return method_info(method).display + (has_strength(method) ? " λ = " + format_double(lambda) : std::string());
+}
+
+std::string protocol_sentence(const Config& c) {
+  const auto& e = c.experiment;
+  std::string text = "Protocol `" + e.protocol + "`";
+  if (e.gradual())
+    text += " (the next regime takes over during the last " + std::to_string(e.transition_steps) +
+            " env steps of each task)";
+  if (e.protocol == "cyclic") text += " (" + std::to_string(e.cycles) + " cycles)";
+  text += "; consolidation `" + c.cl.consolidate + "`";
+  if (c.cl.detected()) {
+    text += " (Page–Hinkley on the served samples' window-mean SST: δ = " + format_double(c.cl.detector.delta) +
+            " °C, threshold " + format_double(c.cl.detector.threshold) + " °C, min_gap " +
+            std::to_string(c.cl.detector.min_gap) + ")";
+  }
+  if (c.cl.consolidate == "interval") text += " (every " + std::to_string(c.cl.consolidate_every) + " env steps)";
+  return text + "; λ schedule `" + c.cl.lambda_schedule + "`.";
+}
+
+std::string table10(const ResultSet& set) {
+  std::string out = "### Stream — the non-stationary protocol (DESIGN §10)\n\n";
+  if (!set.reference.protocol.nonstationary) {
+    return out + "The paper's protocol: known abrupt boundaries, consolidation at each, a constant λ.\n";
+  }
+  out += protocol_sentence(set.config) +
+         " Online reward: the mean reward per env step over the whole training stream; online normalized: 1 − "
+         "normalized regret = (Σr − Σr_random) / (Σr_oracle − Σr_random) over the samples actually served. A as in "
+         "the methods table (R at the true task ends). Mean [90 % bootstrap interval] over seeds.\n\n";
+  TextTable t({"method", "n", "online reward", "online normalized", "A", "avg_final", "consolidations per run"});
+  for (const auto& [method, lambda] : group_keys(set)) {
+    const Group g = make_group(set, method, lambda);
+    const auto online = per_run(g, [](const RunResult& r, const RunMetrics&) { return r.online.mean_reward(); });
+    const auto normalized = per_run(g, [](const RunResult& r, const RunMetrics&) { return r.online.normalized(); });
+    const auto a = per_run(g, [&](const RunResult& r, const RunMetrics&) {
+      return continual_metrics(r, nullptr, set.reference).average_performance;
+    });
+    const auto final_reward = per_run(g, [](const RunResult&, const RunMetrics& m) { return m.avg_final; });
+    const auto count =
+        per_run(g, [](const RunResult& r, const RunMetrics&) { return static_cast<double>(r.consolidations.size()); });
+    t.add_row({group_label(method, lambda), n_of(g), with_interval(online, 4), with_interval(normalized, 3),
+               with_interval(a, 3), with_interval(final_reward, 4),
+               has_strength(method) || method == "ppo_agem" ? fixed(summarize(count).mean, 1) : kDash});
+  }
+  out += t.markdown();
+
+  // The strengths that followed each consolidation, for the first seed of every regularized group.
+  if (set.config.cl.shift_schedule()) {
+    TextTable s({"method", "seed", "step", "task", "W1", "λ after"});
+    for (const auto& [method, lambda] : group_keys(set)) {
+      const Group g = make_group(set, method, lambda);
+      if (g.empty() || g.runs.front()->consolidations.empty() || !has_strength(method)) continue;
+      const RunResult& run = *g.runs.front();
+      for (const ConsolidationEvent& e : run.consolidations) {
+        s.add_row({group_label(method, lambda), std::to_string(run.spec.seed), std::to_string(e.step),
+                   set.regimes[run.tasks[e.task]].name + " (" + std::to_string(e.task + 1) + ")", fixed(e.w1, 4),
+                   fixed(e.strength, 4)});
+      }
+    }
+    out +=
+        "\nThe shift schedule: W1 between the ΔT̂ of the regime left and the one entered, and the strength λ·W1 / "
+        "mean W1 that follows each consolidation (first seed of each method; every seed's are in "
+        "consolidations.csv).\n\n" +
+        s.markdown();
+  }
+
+  if (set.config.cl.detected()) {
+    // The served samples do not depend on the agent, so every method of a seed sees the same detections.
+    TextTable d({"seed", "detections", "boundaries found", "missed", "false alarms", "mean delay", "max delay"});
+    std::vector<int> seen;
+    for (const auto& run : set.runs) {
+      if (run.consolidations.empty() || std::find(seen.begin(), seen.end(), run.spec.seed) != seen.end()) {
+        continue;
+      }
+      seen.push_back(run.spec.seed);
+      const DetectionStats st = detection_stats(run, set.reference.protocol);
+      d.add_row({std::to_string(run.spec.seed), std::to_string(st.detections),
+                 std::to_string(st.found) + " of " + std::to_string(st.boundaries), std::to_string(st.missed()),
+                 std::to_string(st.false_alarms), fixed(st.mean_delay, 0), fixed(st.max_delay, 0)});
+    }
+    out += "\nDetection against the true boundaries (env steps; a boundary's window opens " +
+           std::to_string(set.reference.protocol.transition_steps) +
+           " steps before it and closes where the next one opens; the first detection in it finds the boundary, "
+           "every other is a false alarm). The served samples do not depend on the agent, so every method of a "
+           "seed sees these detections.\n\n" +
+           d.markdown();
+  }
+
+  if (set.reference.protocol.passes > 1) {
+    TextTable c({"method", "cycle", "mean forgetting since the last visit", "mean relearn steps",
+                 "tasks back to their last visit's R"});
+    for (const auto& [method, lambda] : group_keys(set)) {
+      const Group g = make_group(set, method, lambda);
+      for (int cycle = 2; cycle <= set.reference.protocol.passes; ++cycle) {
+        std::vector<double> forgetting, steps;
+        std::size_t reached = 0, visits = 0;
+        for (const RunResult* run : g.runs) {
+          for (const CycleReturn& r : cycle_returns(*run, set.reference)) {
+            if (r.cycle != static_cast<std::size_t>(cycle)) continue;
+            ++visits;
+            forgetting.push_back(r.forgetting);
+            if (!std::isnan(r.relearn_steps)) steps.push_back(r.relearn_steps), ++reached;
+          }
+        }
+        c.add_row({group_label(method, lambda), std::to_string(cycle), mean_std(forgetting),
+                   steps.empty() ? kDash : mean_std(steps, 0),
+                   std::to_string(reached) + " of " + std::to_string(visits)});
+      }
+    }
+    out +=
+        "\nCycles: per task visit from the second cycle on, forgetting = R on the task at the end of its previous "
+        "visit − R just before this one, and the env steps into the visit until a learning-curve evaluation is "
+        "back at the previous visit's R (mean ± std over tasks and seeds; visits that never got back are left "
+        "out of the steps and counted in the last column).\n\n" +
+        c.markdown();
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string report_table(const ReportInput& input, int table) {
@@ -381,9 +512,12 @@ std::string report_table(const ReportInput& input, int table) {
       return table8(input.train);
     case 9:
       return table9(input.train);
+    case 10:
+      return table10(input.train);
     default:
       throw InputError("--table " + std::to_string(table) +
-                       ": the tables are 3 to 7 (the paper's), 8 (methods) and 9 (the open-cycle plant)");
+                       ": the tables are 3 to 7 (the paper's), 8 (methods), 9 (the open-cycle plant) and 10 (the "
+                       "non-stationary stream)");
   }
 }
 
@@ -402,8 +536,14 @@ std::string report_markdown(const ReportInput& input) {
       << "nothing was tuned toward them.\n\n";
   for (int table = 3; table <= 8; ++table) out << report_table(input, table) << "\n";
   if (!set.reference.oracle_net_kw.empty()) out << report_table(input, 9) << "\n";
-  out << "### Figures\n\n"
-      << "- Fig. 6, learning curves: ![](fig6_learning_curves.png)\n"
+  if (set.reference.protocol.nonstationary) out << report_table(input, 10) << "\n";
+  out << "### Figures\n\n";
+  if (set.reference.protocol.nonstationary) {
+    // scripts/reproduce_nonstationary.sh draws this one; `scripts/plot.py DIR` draws the others too.
+    out << "- Learning curves across the stream with the true and detected boundaries: ![](stream_curves.png)\n";
+    return out.str();
+  }
+  out << "- Fig. 6, learning curves: ![](fig6_learning_curves.png)\n"
       << "- Fig. 7, forgetting matrix of PPO: ![](fig7_matrix_ppo.png)\n"
       << "- Fig. 8, retention matrix of PPO+EWC: ![](fig8_matrix_ppo_ewc.png)\n"
       << "- Fig. 9, stability–plasticity plane with the λ sweep: ![](fig9_stability_plasticity.png)\n"

@@ -135,8 +135,8 @@ cl:
   consolidate_every: 3072
   lambda_schedule: "constant"
   detector:
-    delta: 0.1
-    threshold: 25
+    delta: 1.5
+    threshold: 200
     min_gap: 512
 experiment:
   protocol: "sequential"
