@@ -1,6 +1,7 @@
 // `otec-crl eval`: evaluate saved checkpoints on a config's regimes (by default the run's own).
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <iostream>
 
 #include "app/command.hpp"
@@ -34,7 +35,10 @@ int run_eval(const EvalOptions& options) {
   prepare_output_directory(out, options.force);
   const ExperimentData data = prepare_experiment(config);
 
-  std::string csv = kRewardsHeader, plant_csv = kPlantHeader;
+  // Checkpoints of a cyclic run name their cycle, as train's CSVs do.
+  const bool cycles =
+      std::any_of(checkpoints.begin(), checkpoints.end(), [](const Checkpoint& c) { return c.cycle > 0; });
+  std::string csv = rewards_header(cycles), plant_csv = plant_header(cycles);
   std::vector<std::string> header = {"run", "trained through"};
   for (const auto& r : data.regimes) header.push_back(r.config.name);
   TextTable table(header);
@@ -42,9 +46,10 @@ int run_eval(const EvalOptions& options) {
     const RunSpec spec{c.method, c.lambda, c.seed};
     std::vector<PlantMeans> plant;
     const std::vector<double> rewards = evaluate_checkpoint(c, config, data, options.checkpoints, &plant);
-    append_reward_rows(csv, spec, c.trained_through, rewards, data);
-    if (config.env.is_open_cycle()) append_plant_rows(plant_csv, spec, c.trained_through, plant, data);
-    std::vector<std::string> row = {spec.label(), c.trained_through};
+    append_reward_rows(csv, spec, c.trained_through, rewards, data, c.cycle);
+    if (config.env.is_open_cycle()) append_plant_rows(plant_csv, spec, c.trained_through, plant, data, c.cycle);
+    const std::string through = c.trained_through + (c.cycle > 0 ? " (cycle " + std::to_string(c.cycle) + ")" : "");
+    std::vector<std::string> row = {spec.label(), through};
     for (double r : rewards) row.push_back(format_fixed(r, 4));
     table.add_row(row);
   }

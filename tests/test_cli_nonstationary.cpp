@@ -80,6 +80,14 @@ TEST_CASE("cyclic: R after every task of every cycle, a cycle column, and the cy
   const std::string summary = slurp(fs::path(out) / "summary.csv");
   CHECK(summary.find(",relearn_steps,") != std::string::npos);
   CHECK(summary.find(",online_normalized,") != std::string::npos);
+  // eval --all on the checkpoints: every task position, its cycle named.
+  const auto ev = run_cli("-q eval --all --checkpoints " + out + "/checkpoints --out " + dir.file("ev"));
+  INFO(ev.err);
+  REQUIRE(ev.status == 0);
+  const std::string evaluated = slurp(dir.path() / "ev/rewards.csv");
+  CHECK(lines(evaluated).front().rfind("method,lambda,seed,cycle,trained_through", 0) == 0);
+  CHECK(lines(evaluated).size() == 1 + 2 * 3 * 4 * 4);
+  CHECK(evaluated.find("ppo_ewc,30,1,3,T4,T4,") != std::string::npos);
   // The results read back: report works on them.
   const auto report = run_cli("-q report " + out);
   INFO(report.err);

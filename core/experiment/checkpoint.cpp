@@ -184,6 +184,7 @@ std::string netcdf_bytes(const std::string& path, const Checkpoint& c) {
     nc.real("lambda", c.lambda);
     nc.integer("seed", c.seed);
     nc.integer("task_index", c.task_index);
+    if (c.cycle > 0) nc.integer("cycle", static_cast<long long>(c.cycle));
     nc.text(NC_GLOBAL, "trained_through", c.trained_through);
     nc.integer("observation_size", c.observation_size);
     nc.integer("action_size", c.action_size);
@@ -332,6 +333,7 @@ class CheckpointReader {
     return *v;
   }
   bool has_variable(const char* name) const { return file_.find_variable(name).has_value(); }
+  bool has_attribute(const char* name) const { return file_.numeric_attribute(NC_GLOBAL, name).has_value(); }
   // A character variable's text; "" when absent.
   std::string optional_text_variable(const char* name) const {
     const auto id = file_.find_variable(name);
@@ -379,6 +381,7 @@ Checkpoint read_checkpoint(const std::filesystem::path& path) {
   c.lambda = in.real("lambda");
   c.seed = static_cast<int>(in.integer("seed"));
   c.task_index = static_cast<int>(in.integer("task_index"));
+  if (in.has_attribute("cycle")) c.cycle = static_cast<std::size_t>(in.integer("cycle"));
   c.trained_through = in.text("trained_through");
   c.observation_size = static_cast<int>(in.integer("observation_size"));
   c.action_size = static_cast<int>(in.integer("action_size"));

@@ -26,7 +26,7 @@ struct Checkpoint {
   int seed = 0;
   int task_index = 0;           // 0-based position in training order
   std::string trained_through;  // the regime just trained
-  std::size_t cycle = 0;        // under `cyclic` the cycle of task_index (names the file; not stored)
+  std::size_t cycle = 0;        // under `cyclic`: the cycle of task_index (attribute `cycle`; names the file)
   int observation_size = 0;
   int action_size = 0;
   NetworkConfig network;

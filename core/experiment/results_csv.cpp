@@ -76,14 +76,14 @@ std::vector<double> per_item(const std::vector<Item>& items, Fn value) {
 
 }  // namespace
 
-std::string rewards_header(const ExperimentData& data) {
-  return data.protocol.passes > 1
+std::string rewards_header(bool cycle_column) {
+  return cycle_column
              ? "method,lambda,seed,cycle,trained_through,task,avg_reward,oracle_reward,random_reward,normalized\n"
              : kRewardsHeader;
 }
 
-std::string plant_header(const ExperimentData& data) {
-  return data.protocol.passes > 1
+std::string plant_header(bool cycle_column) {
+  return cycle_column
              ? "method,lambda,seed,cycle,trained_through,task,net_kw,gross_kw,pumping_kw,fresh_water_m3_per_day,"
                "oracle_net_kw\n"
              : kPlantHeader;
@@ -123,7 +123,7 @@ void append_plant_rows(std::string& csv, const RunSpec& spec, const std::string&
 }
 
 std::string plant_csv(const std::vector<RunResult>& runs, const ExperimentData& data) {
-  std::string csv = plant_header(data);
+  std::string csv = plant_header(data.protocol.passes > 1);
   for (const auto& run : runs) {
     for (std::size_t j = 0; j < run.plant.size(); ++j) {
       append_plant_rows(csv, run.spec, data.regimes[run.tasks[j]].config.name, run.plant[j], data,
@@ -134,7 +134,7 @@ std::string plant_csv(const std::vector<RunResult>& runs, const ExperimentData& 
 }
 
 std::string rewards_csv(const std::vector<RunResult>& runs, const ExperimentData& data) {
-  std::string csv = rewards_header(data);
+  std::string csv = rewards_header(data.protocol.passes > 1);
   for (const auto& run : runs) {
     for (std::size_t j = 0; j < run.rewards.size(); ++j) {
       append_reward_rows(csv, run.spec, data.regimes[run.tasks[j]].config.name, run.rewards[j], data,

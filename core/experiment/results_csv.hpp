@@ -49,8 +49,8 @@ std::string plant_csv(const std::vector<RunResult>& runs, const ExperimentData& 
 // `cycle` > 0: the row's cycle under `cyclic`, in a `cycle` column (the *_header functions').
 void append_plant_rows(std::string& csv, const RunSpec& spec, const std::string& trained_through,
                        const std::vector<PlantMeans>& plant, const ExperimentData& data, std::size_t cycle = 0);
-std::string plant_header(const ExperimentData& data);
-std::string rewards_header(const ExperimentData& data);
+std::string plant_header(bool cycle_column);
+std::string rewards_header(bool cycle_column);
 extern const char* const kPlantHeader;
 // The rows of rewards.csv for one evaluation (used by `eval` too).
 void append_reward_rows(std::string& csv, const RunSpec& spec, const std::string& trained_through,
