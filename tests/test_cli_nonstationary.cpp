@@ -234,3 +234,39 @@ TEST_CASE("configs/nonstationary.yaml reproduces committed settings of results/n
     }
   }
 }
+
+TEST_CASE("shards of a non-stationary sweep merge to the unsharded bytes", "[cli][nonstationary][merge]") {
+  TempDir dir;
+  // Cyclic with detected boundaries and the shift schedule: every file of DESIGN §10 at once.
+  const std::string flags =
+      " --methods ppo,ppo_ewc,ppo_si --seeds 1,2 --set experiment.protocol=cyclic --set experiment.cycles=2"
+      " --set cl.consolidate=detected --set cl.lambda_schedule=shift --set cl.detector.threshold=3"
+      " --set cl.detector.min_gap=16 ";
+  REQUIRE(run_cli("-q train " + kSmoke + flags + "--out " + dir.file("whole")).status == 0);
+  REQUIRE(run_cli("-q train " + kSmoke + flags + "--shard 1/2 --out " + dir.file("s1")).status == 0);
+  REQUIRE(run_cli("-q train " + kSmoke + flags + "--shard 2/2 --out " + dir.file("s2")).status == 0);
+  const auto merged = run_cli("-q merge " + dir.file("merged") + " " + dir.file("s1") + " " + dir.file("s2"));
+  INFO(merged.err);
+  REQUIRE(merged.status == 0);
+  std::vector<std::string> files(std::begin(otec::test::kResultFiles), std::end(otec::test::kResultFiles));
+  files.insert(files.end(), {"online_metrics.csv", "consolidations.csv", "detection.csv", "cycle_metrics.csv"});
+  for (const auto& file : files) {
+    INFO(file);
+    REQUIRE(fs::exists(dir.path() / "whole" / file));
+    CHECK(slurp(dir.path() / "merged" / file) == slurp(dir.path() / "whole" / file));
+  }
+  CHECK(fs::exists(dir.path() / "merged/checkpoints/ppo_si_l100_s2/after_T4_cycle2.nc"));
+}
+
+TEST_CASE("a detector that never fires misses every boundary, and says so", "[cli][nonstationary]") {
+  TempDir dir;
+  const auto r = run_cli("-q train " + kSmoke + " --methods ppo,ppo_ewc --seeds 1 --set cl.consolidate=detected" +
+                         " --set cl.detector.threshold=1e9 --out " + dir.file("quiet"));
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  const auto rows = lines(slurp(dir.path() / "quiet/detection.csv"));
+  REQUIRE(rows.size() == 2);  // ppo_ewc only: PPO has nothing to consolidate
+  CHECK(rows[1] == "ppo_ewc,30,1,0,3,0,3,0,,");
+  CHECK(lines(slurp(dir.path() / "quiet/consolidations.csv")).size() == 1);  // the header alone
+  CHECK(slurp(dir.path() / "quiet/summary.csv").find("ppo_ewc,30,missed_boundaries,,,3,") != std::string::npos);
+}

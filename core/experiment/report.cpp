@@ -446,7 +446,7 @@ std::string table10(const ResultSet& set) {
     TextTable d({"seed", "detections", "boundaries found", "missed", "false alarms", "mean delay", "max delay"});
     std::vector<int> seen;
     for (const auto& run : set.runs) {
-      if (run.consolidations.empty() || std::find(seen.begin(), seen.end(), run.spec.seed) != seen.end()) {
+      if (!consolidates(run.spec) || std::find(seen.begin(), seen.end(), run.spec.seed) != seen.end()) {
         continue;
       }
       seen.push_back(run.spec.seed);

@@ -60,11 +60,6 @@ std::string method_label(const RunSpec& spec) {
   return has_strength(spec.method) ? display + " λ=" + format_double(spec.lambda) : display;
 }
 
-bool has_detections(const RunResult& run) {
-  return std::any_of(run.consolidations.begin(), run.consolidations.end(),
-                     [](const ConsolidationEvent& e) { return e.detected >= 0; });
-}
-
 // value(item) for each item (one per seed of a group), in order.
 template <class Item, class Fn>
 std::vector<double> per_item(const std::vector<Item>& items, Fn value) {
@@ -313,7 +308,7 @@ std::string summary_csv(const std::vector<RunResult>& runs, const ExperimentData
         std::vector<DetectionStats> detection;
         detection.reserve(group.size());
         for (const RunResult* run : group) detection.push_back(detection_stats(*run, data.protocol));
-        if (std::any_of(group.begin(), group.end(), [](const RunResult* run) { return has_detections(*run); })) {
+        if (data.protocol.detects && consolidates(first.spec)) {
           add(first, "detection_delay", none, "", "",
               per_item(detection, [](const DetectionStats& d) { return d.mean_delay; }));
           add(first, "false_alarms", none, "", "",
@@ -380,7 +375,7 @@ std::string detection_csv(const std::vector<RunResult>& runs, const ExperimentDa
   CsvTable csv({"method", "lambda", "seed", "detections", "boundaries", "found", "missed", "false_alarms", "mean_delay",
                 "max_delay"});
   for (const auto& run : runs) {
-    if (!has_detections(run)) continue;
+    if (!consolidates(run.spec)) continue;
     const DetectionStats d = detection_stats(run, data.protocol);
     csv.add(run_columns(run.spec)
                 .add(d.detections)

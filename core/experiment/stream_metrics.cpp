@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "core/experiment/continual_metrics.hpp"
+
 namespace otec {
 
 DetectionStats detection_stats(const RunResult& run, const ExperimentData::Protocol& protocol) {
@@ -29,6 +31,8 @@ DetectionStats detection_stats(const RunResult& run, const ExperimentData::Proto
   if (stats.found > 0) stats.mean_delay = delay_sum / static_cast<double>(stats.found);
   return stats;
 }
+
+bool consolidates(const RunSpec& spec) { return spec.method != "ppo" && is_sequential(spec.method); }
 
 std::vector<CycleReturn> cycle_returns(const RunResult& run, const ExperimentData& data) {
   std::vector<CycleReturn> out;

@@ -19,6 +19,9 @@ struct DetectionStats {
   std::size_t missed() const { return boundaries - found; }
 };
 DetectionStats detection_stats(const RunResult& run, const ExperimentData::Protocol& protocol);
+// Whether a run's method has a regularizer that consolidates (not PPO, not the references):
+// under `consolidate: detected` its detections are scored, none found being all boundaries missed.
+bool consolidates(const RunSpec& spec);
 
 // Task position j of cycle c ≥ 2 against its previous visit j − K: forgetting = R[j−K][k] −
 // R[j−1][k] (k its regime: what the tasks in between cost), and the env steps into task j
