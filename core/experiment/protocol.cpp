@@ -255,7 +255,7 @@ RunResult run_protocol(const Config& config, const ExperimentData& data, const R
     regularizer->end_task(
         {agent.network(), agent.parameters(), agent.buffer().observations, agent.fisher_rng(), &agent.buffer()});
     regularizer->set_strength(schedule->consolidate(result.run_steps, j));
-    result.consolidations = schedule->events();
+    result.consolidations.push_back(schedule->events().back());
   };
   try {
     for (; j < tasks.size(); ++j) {

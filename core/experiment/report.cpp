@@ -254,13 +254,23 @@ std::string method_cell(const std::vector<double>& values, const std::vector<dou
   return cell + "; p " + p_value(defined, *ppo);
 }
 
-std::string table8(const ResultSet& set) {
-  // (method, λ) groups in file order, i.e. the run matrix's.
+// The (method, λ) groups of a result set in run-matrix order.
+std::vector<std::pair<std::string, double>> group_keys(const ResultSet& set) {
   std::vector<std::pair<std::string, double>> keys;
   for (const auto& run : set.runs) {
     const std::pair<std::string, double> key{run.spec.method, run.spec.lambda};
     if (std::find(keys.begin(), keys.end(), key) == keys.end()) keys.push_back(key);
   }
+  return keys;
+}
+
+std::string group_label(const std::string& method, double lambda) {
+  return method_info(method).display + (has_strength(method) ? " λ = " + format_double(lambda) : std::string());
+}
+
+std::string table8(const ResultSet& set) {
+  // (method, λ) groups in file order, i.e. the run matrix's.
+  const auto keys = group_keys(set);
   struct Column {
     std::string name;
     int decimals;
@@ -322,17 +332,12 @@ std::string table9(const ResultSet& set) {
   if (set.reference.oracle_net_kw.empty()) {
     return head + "Not the open-cycle plant (env.plant: paper): Eq. 4's power is dimensionless.\n";
   }
-  std::vector<std::pair<std::string, double>> keys;
-  for (const auto& run : set.runs) {
-    const std::pair<std::string, double> key{run.spec.method, run.spec.lambda};
-    if (std::find(keys.begin(), keys.end(), key) == keys.end()) keys.push_back(key);
-  }
+  const auto keys = group_keys(set);
   TextTable t({"method", "regime", "oracle net kW", "net kW after its task", "net kW after the last",
                "share of the oracle", "gross kW", "pumping kW", "fresh water m³/day", "n"});
   for (const auto& [method, lambda] : keys) {
     const Group g = make_group(set, method, lambda);
-    const std::string label =
-        method_info(method).display + (has_strength(method) ? " λ = " + format_double(lambda) : std::string());
+    const std::string label = group_label(method, lambda);
     for (std::size_t k = 0; k < set.regimes.size(); ++k) {
       const double oracle = set.reference.oracle_net_kw[k];
       const auto at = [&](double PlantMeans::*member, bool own_task) {
@@ -362,20 +367,6 @@ std::string table9(const ResultSet& set) {
          "pumping and fresh water after the last task, beside the oracle's net power (the best controls per "
          "sample for the regime's reward).\n\n" +
          t.markdown();
-}
-
-// The (method, λ) groups of a result set in run-matrix order.
-std::vector<std::pair<std::string, double>> group_keys(const ResultSet& set) {
-  std::vector<std::pair<std::string, double>> keys;
-  for (const auto& run : set.runs) {
-    const std::pair<std::string, double> key{run.spec.method, run.spec.lambda};
-    if (std::find(keys.begin(), keys.end(), key) == keys.end()) keys.push_back(key);
-  }
-  return keys;
-}
-
-std::string group_label(const std::string& method, double lambda) {
-  return method_info(method).display + (has_strength(method) ? " λ = " + format_double(lambda) : std::string());
 }
 
 std::string protocol_sentence(const Config& c) {
