@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <set>
 
+#include "core/common/csv_reader.hpp"
 #include "tests/cli_runner.hpp"
 #include "tests/synthetic_netcdf.hpp"
 
@@ -17,36 +18,16 @@ namespace {
 
 namespace fs = std::filesystem;
 const std::string kSmoke = std::string(OTEC_SOURCE_DIR) + "/configs/smoke.yaml";
-// The smoke config's tasks are 64 env steps: two rollouts of 32.
+// What a non-stationary run writes beside the result files (the smoke config's tasks are 64
+// env steps: two rollouts of 32).
 const char* const kStreamFiles[] = {"online_metrics.csv", "consolidations.csv"};
 
+// One column of a CSV text, by its header name (the project's own reader).
 std::vector<std::string> column(const std::string& csv, const std::string& name) {
-  const auto rows = lines(csv);
-  std::vector<std::string> header, out;
-  std::size_t index = 0;
-  {
-    std::string cell;
-    for (char ch : rows.front() + ",") {
-      if (ch == ',')
-        header.push_back(cell), cell.clear();
-      else
-        cell += ch;
-    }
-  }
-  while (index < header.size() && header[index] != name) ++index;
-  REQUIRE(index < header.size());
-  for (std::size_t r = 1; r < rows.size(); ++r) {
-    std::size_t field = 0;
-    std::string cell;
-    for (char ch : rows[r] + ",") {
-      if (ch != ',') {
-        cell += ch;
-        continue;
-      }
-      if (field++ == index) out.push_back(cell);
-      cell.clear();
-    }
-  }
+  const otec::CsvFile file = otec::CsvFile::parse(csv, "test csv");
+  const std::size_t index = file.column(name);
+  std::vector<std::string> out;
+  for (std::size_t r = 0; r < file.rows(); ++r) out.push_back(file.text(r, index));
   return out;
 }
 

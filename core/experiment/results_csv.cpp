@@ -304,19 +304,17 @@ std::string summary_csv(const std::vector<RunResult>& runs, const ExperimentData
           per_item(group, [](const RunResult* run) { return run->online.mean_reward(); }));
       add(first, "online_normalized", none, "", "",
           per_item(group, [](const RunResult* run) { return run->online.normalized(); }));
-      {
-        std::vector<DetectionStats> detection;
-        detection.reserve(group.size());
-        for (const RunResult* run : group) detection.push_back(detection_stats(*run, data.protocol));
-        if (data.protocol.detects && consolidates(first.spec)) {
-          add(first, "detection_delay", none, "", "",
-              per_item(detection, [](const DetectionStats& d) { return d.mean_delay; }));
-          add(first, "false_alarms", none, "", "",
-              per_item(detection, [](const DetectionStats& d) { return static_cast<double>(d.false_alarms); }));
-          add(first, "missed_boundaries", none, "", "",
-              per_item(detection, [](const DetectionStats& d) { return static_cast<double>(d.missed()); }));
-        }
-      }
+    }
+    if (data.protocol.detects && consolidates(first.spec)) {
+      std::vector<DetectionStats> detection;
+      detection.reserve(group.size());
+      for (const RunResult* run : group) detection.push_back(detection_stats(*run, data.protocol));
+      add(first, "detection_delay", none, "", "",
+          per_item(detection, [](const DetectionStats& d) { return d.mean_delay; }));
+      add(first, "false_alarms", none, "", "",
+          per_item(detection, [](const DetectionStats& d) { return static_cast<double>(d.false_alarms); }));
+      add(first, "missed_boundaries", none, "", "",
+          per_item(detection, [](const DetectionStats& d) { return static_cast<double>(d.missed()); }));
     }
     if (data.protocol.passes > 1) {
       std::vector<std::vector<CycleReturn>> returns;
