@@ -7,8 +7,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-packages=(cmake g++ libeigen3-dev libnetcdf-dev libcli11-dev libspdlog-dev libyaml-cpp-dev catch2
-          libbenchmark-dev netcdf-bin ferret-datasets python3-matplotlib)
+packages=(cmake make g++ libeigen3-dev libnetcdf-dev libcli11-dev libspdlog-dev libyaml-cpp-dev catch2
+          libbenchmark-dev netcdf-bin ferret-datasets python3-matplotlib
+          pybind11-dev python3-dev python3-numpy python3-netcdf4)
 case "${1:-}" in
   "") ;;
   --slurm) packages+=(slurm-wlm munge) ;;
@@ -20,11 +21,12 @@ for p in "${packages[@]}"; do
 done
 if [ ${#missing[@]} -gt 0 ]; then
   echo "setup: installing ${missing[*]}"
-  echo "setup: on a fresh Debian 12 machine this takes about 10 minutes (apt's progress follows)"
+  echo "setup: on a fresh Debian 12 machine this takes a few minutes (apt's progress follows)"
   sudo=""
   [ "$(id -u)" -eq 0 ] || sudo="sudo"
   $sudo apt-get update -q
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q "${missing[@]}"
+  # Recommended packages are not needed to build, test or plot (and would triple the download).
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
 fi
 
 build_dir=${BUILD_DIR:-build}

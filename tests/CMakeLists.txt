@@ -18,10 +18,44 @@ catch_discover_tests(otec_tests TEST_SPEC "[learning]~[long]" EXTRA_ARGS -w NoTe
 catch_discover_tests(otec_tests TEST_SPEC "[long]" TEST_PREFIX "long:" EXTRA_ARGS -w NoTests PROPERTIES LABELS long)
 # configs/paper.yaml against the committed results/paper (bytes of the optimized build on this
 # machine's CPU; the sanitizer build at -O1 rounds differently and skips it: -LE paper).
-catch_discover_tests(otec_tests TEST_SPEC "[paper]~[long]" EXTRA_ARGS -w NoTests PROPERTIES LABELS paper)
+if(OTEC_NATIVE)
+  catch_discover_tests(otec_tests TEST_SPEC "[paper]~[long]" EXTRA_ARGS -w NoTests PROPERTIES LABELS paper)
+else()
+  add_test(NAME paper:committed_results COMMAND sh -c "echo 'skipped: results/ hold the bytes of the -march=native build; the portable build (OTEC_NATIVE=OFF) rounds differently'; exit 77")
+  set_tests_properties(paper:committed_results PROPERTIES LABELS paper SKIP_RETURN_CODE 77)
+endif()
 
 # scripts/slurm_sweep.sh on a real single-node Slurm that the test starts and stops itself
 # (label `slurm`); exit 77, shown by ctest as skipped, when Slurm is not installed.
 add_test(NAME slurm:sweep_on_a_real_cluster
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/test_slurm_sweep.sh $<TARGET_FILE:otec-crl>)
 set_tests_properties(slurm:sweep_on_a_real_cluster PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 900)
+
+# The Python module (label python): its unit tests and scripts/python_parity.py, run with the
+# build tree's package on PYTHONPATH. Without the module both report why and count as skipped.
+if(OTEC_PYTHON_MODULE)
+  set(OTEC_PYTHON_TEST_ENV "PYTHONPATH=${CMAKE_BINARY_DIR}/python" "OTEC_CRL_BIN=$<TARGET_FILE:otec-crl>"
+                           "OTEC_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+  add_test(NAME python:otec_crl_module COMMAND ${OTEC_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_otec_crl.py)
+  # The parity script on the checkpoints of configs/paper.yaml's first seed (both methods).
+  set(OTEC_PARITY_RUN ${CMAKE_CURRENT_BINARY_DIR}/python_parity_run)
+  add_test(NAME python:train_parity_checkpoints
+           COMMAND otec-crl -q train ${CMAKE_SOURCE_DIR}/configs/paper.yaml --seeds 42 --out ${OTEC_PARITY_RUN} --force)
+  set_tests_properties(python:train_parity_checkpoints PROPERTIES FIXTURES_SETUP parity_checkpoints LABELS python)
+  add_test(NAME python:parity_with_eval_and_the_cpp_env
+           COMMAND ${OTEC_PYTHON_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/python_parity.py --build ${CMAKE_BINARY_DIR}
+                   --checkpoints ${OTEC_PARITY_RUN}/checkpoints)
+  # The README's example on the same checkpoints (the committed results/paper's seed 42).
+  add_test(NAME python:readme_example
+           COMMAND ${OTEC_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_readme_example.py
+                   ${OTEC_PARITY_RUN}/checkpoints)
+  set_tests_properties(python:parity_with_eval_and_the_cpp_env python:readme_example
+                       PROPERTIES FIXTURES_REQUIRED parity_checkpoints)
+  set_tests_properties(python:otec_crl_module python:parity_with_eval_and_the_cpp_env python:readme_example
+                       PROPERTIES ENVIRONMENT "${OTEC_PYTHON_TEST_ENV}" LABELS python)
+else()
+  foreach(name python:otec_crl_module python:parity_with_eval_and_the_cpp_env python:readme_example)
+    add_test(NAME ${name} COMMAND sh -c "echo 'skipped: the Python module otec_crl is not built (see cmake: OTEC_PYTHON, pybind11-dev, python3-dev, python3-numpy; not under the sanitizers)'; exit 77")
+    set_tests_properties(${name} PROPERTIES LABELS python SKIP_RETURN_CODE 77)
+  endforeach()
+endif()

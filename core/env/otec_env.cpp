@@ -41,7 +41,9 @@ double sample_reward(const RegimeSplit& split, std::size_t t, const float* actio
   if (open_cycle) {
     const PlantControls u = plant_controls(action, map);
     const PlantState state = evaluate_plant(config.open_cycle, split.warm[t], split.cold[t], u);
-    if (info != nullptr) info->power = state.net_kw, info->controls = {u.warm_flow, u.flash_depth, u.cold_flow};
+    if (info != nullptr) {
+      info->power = state.net_kw, info->controls = {u.warm_flow, u.flash_depth, u.cold_flow}, info->plant = state;
+    }
     return plant_reward(config.open_cycle, state, u, split.reward);
   }
   const Controls u = controls_from_action(action, map);

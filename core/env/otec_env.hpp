@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/env/env_config.hpp"
+#include "core/env/open_cycle_plant.hpp"
 #include "core/env/power_model.hpp"
 #include "core/sst/regime.hpp"
 
@@ -18,6 +19,7 @@ struct StepInfo {
   double power = 0.0;  // Eq. 4's P, or the open-cycle plant's net kW
   Controls controls;   // f, p, τ; for the open-cycle plant f, p, q (cold flow) in the same order
   double dt_hat = 0.0;
+  PlantState plant;  // the open-cycle plant's flows, temperatures and kW (zeros under Eq. 4)
 };
 
 struct StepResult {

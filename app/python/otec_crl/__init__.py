@@ -1,0 +1,261 @@
+"""otec-crl in Python: the OTEC environment with the Gymnasium API, the thermal regimes as
+numpy arrays, and checkpoints with their policy (DESIGN §11).
+
+    import otec_crl
+    env = otec_crl.make_env("configs/paper.yaml", "T2", split="eval")
+    obs, info = env.reset(seed=0)
+    obs, reward, terminated, truncated, info = env.step(env.action_space.sample())
+
+The environment, the regimes and the rewards are the C++ trainer's own (the extension
+module ``otec_crl._core``); this file adds the Gymnasium surface and the policy.
+"""
+
+from __future__ import annotations
+
+import os
+
+import numpy as np
+
+from . import _core
+from ._core import InputError, RunError
+
+__all__ = ["Box", "Checkpoint", "Experiment", "InputError", "OtecEnv", "RunError", "load_checkpoint", "make_env",
+           "regimes"]
+
+try:
+    import gymnasium
+    from gymnasium.spaces import Box
+    _EnvBase = gymnasium.Env
+except ImportError:  # the same surface without gymnasium: shape, low, high, dtype, sample, contains
+    gymnasium = None
+    _EnvBase = object
+
+    class Box:
+        """A box in R^n, as gymnasium.spaces.Box: bounded axes sample uniformly, unbounded normally."""
+
+        def __init__(self, low, high, shape, dtype=np.float32, seed=None):
+            self.shape = tuple(shape)
+            self.dtype = np.dtype(dtype)
+            self.low = np.full(self.shape, low, dtype=self.dtype)
+            self.high = np.full(self.shape, high, dtype=self.dtype)
+            self.np_random = np.random.default_rng(seed)
+
+        def seed(self, seed=None):
+            self.np_random = np.random.default_rng(seed)
+            return [seed]
+
+        def sample(self):
+            bounded = np.isfinite(self.low) & np.isfinite(self.high)
+            x = self.np_random.normal(size=self.shape)
+            x[bounded] = self.np_random.uniform(self.low[bounded], self.high[bounded])
+            return x.astype(self.dtype)
+
+        def contains(self, x):
+            x = np.asarray(x)
+            return (x.shape == self.shape and np.can_cast(x.dtype, self.dtype) and
+                    bool(np.all(x >= self.low)) and bool(np.all(x <= self.high)))
+
+        def __contains__(self, x):
+            return self.contains(x)
+
+        def __repr__(self):
+            return f"Box({self.low.min()}, {self.high.max()}, {self.shape}, {self.dtype})"
+
+
+def _set_items(overrides):
+    """make_env(..., env__plant="open_cycle") -> ["env.plant=open_cycle"], the CLI's --set."""
+    items = []
+    for key, value in overrides.items():
+        if isinstance(value, bool):
+            text = "true" if value else "false"
+        elif isinstance(value, (list, tuple)):
+            text = "[" + ", ".join(str(v) for v in value) + "]"
+        else:
+            text = str(value)
+        items.append(key.replace("__", ".") + "=" + text)
+    return items
+
+
+class Experiment:
+    """A config file (with --set style overrides) and the regimes it builds, loaded once.
+
+    Keyword overrides name a config key with "__" for each dot: ``ppo__gamma=0.9``.
+    Errors in the config raise InputError with the CLI's one-line message.
+    """
+
+    def __init__(self, config, **overrides):
+        self.config_path = os.fspath(config)
+        self._core = _core.Experiment(self.config_path, _set_items(overrides))
+
+    @classmethod
+    def from_checkpoint(cls, checkpoint):
+        """The config a checkpoint was trained with (its stored text), as `otec-crl eval` uses it."""
+        experiment = cls.__new__(cls)
+        experiment.config_path = checkpoint.path
+        experiment._core = _core.Experiment.from_text(checkpoint.config, checkpoint.path + " (stored config)")
+        return experiment
+
+    @property
+    def regime_names(self):
+        return self._core.regime_names
+
+    @property
+    def config_yaml(self):
+        """The resolved config, every key with its value, as `otec-crl config` prints it."""
+        return self._core.config_yaml
+
+    def make_env(self, regime, split="train", render_mode=None):
+        return OtecEnv(self, regime, split, render_mode)
+
+    def regimes(self):
+        """Per regime name: its arrays, references and statistics (see otec_crl.regimes)."""
+        return {name: self._core.regime(name) for name in self.regime_names}
+
+
+def _experiment(config, overrides):
+    if isinstance(config, Experiment):
+        if overrides:
+            raise TypeError("overrides apply when loading a config; pass them to Experiment()")
+        return config
+    return Experiment(config, **overrides)
+
+
+def make_env(config, regime, split="train", render_mode=None, **overrides):
+    """The environment of one regime's split ("train" or "eval"), either plant (env.plant).
+
+    `config` is a YAML path or an Experiment (to share one load between environments).
+    An episode is one pass over the split's samples in order; it is truncated (never
+    terminated) after the last one.
+    """
+    return _experiment(config, overrides).make_env(regime, split, render_mode)
+
+
+def regimes(config, **overrides):
+    """The config's regimes as numpy arrays, per regime name a dict of
+
+    name, description, flow_penalty, pressure_penalty, standardization {mean, std (4,),
+    cold_mean, cold_std}, stats (Table III), and per split "train" / "eval": size,
+    features (n, 4) °C [mean, std, min, max], observations (n, obs) float32 as the agent
+    sees them, dt_hat, warm, cold (°C), lat, lon, dates (ISO strings), oracle_rewards and
+    random_rewards per sample, oracle and random (their means, as `otec-crl regimes`).
+    The arrays are read-only views of the C++ data (dates and references are computed).
+    """
+    return _experiment(config, overrides).regimes()
+
+
+class OtecEnv(_EnvBase):
+    """Gymnasium environment over one regime split; see make_env.
+
+    Observation: the standardized window features (and T_c with features.cold_water),
+    float32. Action: 3 values in [-1, 1] (f, p, tau; open cycle: warm flow, flash depth,
+    cold flow), clipped and mapped to controls by env.action_map. The dynamics are
+    deterministic: reset's seed only seeds ``np_random``; options={"position": k} starts
+    the episode at sample k.
+    """
+
+    metadata = {"render_modes": []}
+
+    def __init__(self, experiment, regime, split="train", render_mode=None):
+        if render_mode is not None:
+            raise ValueError(f"render_mode: {render_mode!r} is not supported; this environment draws nothing (None)")
+        self.render_mode = None
+        self.regime = regime
+        self.split = split
+        self.experiment = experiment
+        self._env = experiment._core.env(regime, split)
+        self.observation_space = Box(-np.inf, np.inf, shape=(self._env.observation_size,), dtype=np.float32)
+        self.action_space = Box(-1.0, 1.0, shape=(_core.action_size,), dtype=np.float32)
+        self._ended = True
+        if gymnasium is None:
+            self.np_random = np.random.default_rng()
+
+    @property
+    def length(self):
+        """Samples in the split: the episode's length in steps."""
+        return self._env.length
+
+    def reset(self, *, seed=None, options=None):
+        if gymnasium is not None:
+            super().reset(seed=seed)
+        elif seed is not None:
+            self.np_random = np.random.default_rng(seed)
+        position = int((options or {}).get("position", 0))
+        obs, info = self._open_env().reset(position)
+        self._ended = False
+        return obs, info
+
+    def step(self, action):
+        if self._ended:
+            raise RuntimeError("step() after the episode ended (or before reset()): call reset()")
+        obs, reward, terminated, truncated, info = self._open_env().step(action)
+        self._ended = terminated or truncated
+        return obs, reward, terminated, truncated, info
+
+    def render(self):
+        return None
+
+    def close(self):
+        self._env = None
+
+    def rollout_rewards(self, actions):
+        """The rewards of (n, 3) actions from sample 0, stepped in C++ without Python."""
+        return self._open_env().rollout(actions)
+
+    def mean_reward(self, actions):
+        """`otec-crl eval`'s number for one action per sample: mean reward (Eq. 15)."""
+        return self._open_env().mean_reward(actions)
+
+    def _open_env(self):
+        if self._env is None:
+            raise RuntimeError("the environment is closed")
+        return self._env
+
+
+class Checkpoint:
+    """A checkpoint (after_<task>.nc) with the actor as numpy arrays and its policy.
+
+    actor / critic: lists of (weight (out, in), bias (out,)) float32 per layer, cut from the
+    flat `parameters` by the README's layout; log_std (3,); standardization: per regime
+    (the names in `regimes`) mean and std of the four features; config: the run's resolved
+    YAML, as stored.
+    """
+
+    def __init__(self, fields):
+        self.__dict__.update(fields)
+        self.actor, offset = _layers(self.parameters, self.observation_size, self.hidden, self.action_size, 0)
+        self.log_std = self.parameters[offset:offset + self.action_size]
+        self.log_std_offset = offset
+        self.critic_offset = offset + self.action_size
+        self.critic, end = _layers(self.parameters, self.observation_size, self.hidden, 1, self.critic_offset)
+        if end != self.parameters.size:
+            raise InputError(f"{self.path}: {self.parameters.size} parameters, the layout needs {end}")
+
+    def policy(self, obs):
+        """The deterministic action (the Gaussian's mean) for one observation or a batch (n, obs)."""
+        x = np.asarray(obs, dtype=np.float32)
+        activation = np.tanh if self.activation == "tanh" else (lambda z: np.maximum(z, np.float32(0)))
+        for weight, bias in self.actor[:-1]:
+            x = activation(x @ weight.T + bias)
+        weight, bias = self.actor[-1]
+        return x @ weight.T + bias
+
+    def __repr__(self):
+        return (f"Checkpoint({self.method} λ={self.lambda_:g} seed {self.seed}, "
+                f"after {self.trained_through}, {self.path})")
+
+
+def _layers(flat, inputs, hidden, outputs, offset):
+    """Per layer, the weight (out x in, stored column-major) then the bias, back to back."""
+    layers = []
+    for width in list(hidden) + [outputs]:
+        weight = flat[offset:offset + width * inputs].reshape((width, inputs), order="F")
+        offset += width * inputs
+        layers.append((weight, flat[offset:offset + width]))
+        offset += width
+        inputs = width
+    return layers, offset
+
+
+def load_checkpoint(path):
+    """Reads a checkpoint file; raises InputError naming it if it is not one."""
+    return Checkpoint(_core.checkpoint_fields(os.fspath(path)))

@@ -1,0 +1,333 @@
+// The Python front-end's native part (`otec_crl._core`, DESIGN §11): the C++ environment,
+// the regimes and the checkpoints, moved to numpy. The Gymnasium wrapper, the spaces and
+// the checkpoint's policy are Python (app/python/otec_crl/__init__.py); this file only
+// carries data across, as read-only views of the C++ arrays where their layout allows.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+#include <spdlog/spdlog.h>
+
+#include <cmath>
+#include <cstddef>
+#include <cstring>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/common/errors.hpp"
+#include "core/experiment/checkpoint.hpp"
+#include "core/experiment/config.hpp"
+#include "core/experiment/protocol.hpp"
+#include "core/sst/cf_time.hpp"
+
+namespace py = pybind11;
+
+namespace otec::python {
+namespace {
+
+// A config and the regimes it builds; environments and array views keep it alive.
+struct Experiment {
+  Config config;
+  ExperimentData data;
+};
+using ExperimentPtr = std::shared_ptr<const Experiment>;
+
+std::shared_ptr<Experiment> make_experiment(Config config) {
+  auto experiment = std::make_shared<Experiment>();
+  experiment->config = std::move(config);
+  experiment->data = prepare_experiment(experiment->config);
+  return experiment;
+}
+
+Split parse_split(const std::string& name) {
+  if (name == "train") return Split::train;
+  if (name == "eval") return Split::eval;
+  throw InputError("split: '" + name + "' is not train or eval");
+}
+
+const RegimeSplit& split_of(const Experiment& e, std::size_t regime, Split split) {
+  return split == Split::train ? e.data.train[regime] : e.data.eval[regime];
+}
+const std::vector<Sample>& samples_of(const Experiment& e, std::size_t regime, Split split) {
+  return split == Split::train ? e.data.regimes[regime].train : e.data.regimes[regime].eval;
+}
+
+// A read-only numpy array over `data`, which `owner` keeps alive (no copy).
+template <typename T>
+py::array view(const ExperimentPtr& owner, const T* data, std::vector<py::ssize_t> shape,
+               std::vector<py::ssize_t> strides) {
+  py::capsule base(new ExperimentPtr(owner), [](void* p) { delete static_cast<ExperimentPtr*>(p); });
+  py::array out(py::dtype::of<T>(), std::move(shape), std::move(strides), data, base);
+  out.attr("setflags")(py::arg("write") = false);
+  return out;
+}
+
+// One member of every Sample of a split, as a strided view into the vector of samples.
+template <typename T>
+py::array sample_member(const ExperimentPtr& owner, const std::vector<Sample>& samples, const T* first_member,
+                        py::ssize_t columns = 0) {
+  const auto n = static_cast<py::ssize_t>(samples.size());
+  const auto stride = static_cast<py::ssize_t>(sizeof(Sample));
+  if (columns == 0) return view(owner, first_member, {n}, {stride});
+  return view(owner, first_member, {n, columns}, {stride, static_cast<py::ssize_t>(sizeof(T))});
+}
+
+py::array_t<double> owned(const std::vector<double>& values) {
+  py::array_t<double> out(static_cast<py::ssize_t>(values.size()));
+  if (!values.empty()) std::memcpy(out.mutable_data(), values.data(), values.size() * sizeof(double));
+  return out;
+}
+
+py::dict split_arrays(const ExperimentPtr& e, std::size_t regime, Split kind) {
+  const RegimeSplit& split = split_of(*e, regime, kind);
+  const std::vector<Sample>& samples = samples_of(*e, regime, kind);
+  const auto n = static_cast<py::ssize_t>(samples.size());
+  const auto rows = static_cast<py::ssize_t>(split.observations.rows());
+  py::dict d;
+  d["size"] = n;
+  // Eigen's features × samples column-major is numpy's samples × features row-major.
+  d["observations"] =
+      view(e, split.observations.data(), {n, rows}, {rows * static_cast<py::ssize_t>(sizeof(float)), sizeof(float)});
+  d["dt_hat"] = view(e, split.dt_hat.data(), {n}, {sizeof(double)});
+  d["warm"] = view(e, split.warm.data(), {n}, {sizeof(double)});
+  d["cold"] = view(e, split.cold.data(), {n}, {sizeof(double)});
+  if (n > 0) {
+    const Sample& first = samples.front();
+    d["features"] = sample_member(e, samples, first.raw.data(), static_cast<py::ssize_t>(kFeatureCount));
+    d["lat"] = sample_member(e, samples, &first.lat);
+    d["lon"] = sample_member(e, samples, &first.lon);
+  }
+  std::vector<std::string> dates;
+  dates.reserve(samples.size());
+  for (const auto& s : samples) dates.push_back(to_iso(s.time));
+  d["dates"] = py::array(py::cast(dates));
+  const EnvConfig& env = e->config.env;
+  const std::vector<double> oracle = oracle_rewards(split, env), random = random_rewards(split, env);
+  d["oracle_rewards"] = owned(oracle);
+  d["random_rewards"] = owned(random);
+  d["oracle"] = mean_of(oracle);
+  d["random"] = mean_of(random);
+  return d;
+}
+
+py::dict regime_arrays(const ExperimentPtr& e, std::size_t k) {
+  const Regime& regime = e->data.regimes[k];
+  const Standardization& z = regime.standardization;
+  const RegimeStats& s = regime.stats;
+  py::dict standardization;
+  standardization["mean"] = view(e, z.mean.data(), {kFeatureCount}, {sizeof(double)});
+  standardization["std"] = view(e, z.std.data(), {kFeatureCount}, {sizeof(double)});
+  standardization["cold_mean"] = z.cold_mean;
+  standardization["cold_std"] = z.cold_std;
+  py::dict stats;
+  stats["valid_cells"] = s.valid_cells, stats["mu_sst"] = s.mu_sst, stats["sigma_sst"] = s.sigma_sst;
+  stats["min_sst"] = s.min_sst, stats["max_sst"] = s.max_sst, stats["dt_hat_mean"] = s.dt_hat_mean;
+  stats["windows"] = s.windows, stats["windows_dropped"] = s.windows_dropped;
+  stats["windows_no_deep_water"] = s.windows_no_deep_water, stats["t_cold_mean"] = s.t_cold_mean;
+  stats["delta_t_mean"] = s.delta_t_mean;
+  py::dict d;
+  d["name"] = regime.config.name;
+  d["description"] = regime.config.description;
+  d["flow_penalty"] = regime.config.reward.flow_penalty;
+  d["pressure_penalty"] = regime.config.reward.pressure_penalty;
+  d["standardization"] = standardization;
+  d["stats"] = stats;
+  d["train"] = split_arrays(e, k, Split::train);
+  d["eval"] = split_arrays(e, k, Split::eval);
+  return d;
+}
+
+// Actions as numpy gives them: (n, 3) row-major is Eigen's 3 × n column-major.
+using ActionArray = py::array_t<float, py::array::c_style | py::array::forcecast>;
+
+Eigen::Map<const Eigen::MatrixXf> action_matrix(const ActionArray& actions) {
+  if (actions.ndim() != 2 || actions.shape(1) != kActionSize) {
+    throw InputError("actions: expected an (n, " + std::to_string(kActionSize) + ") array");
+  }
+  return {actions.data(), kActionSize, actions.shape(0)};
+}
+
+class Env {
+ public:
+  Env(ExperimentPtr experiment, const std::string& regime, const std::string& split)
+      : experiment_(std::move(experiment)),
+        regime_(experiment_->data.index_of(regime)),
+        kind_(parse_split(split)),
+        split_(split_of(*experiment_, regime_, kind_)),
+        samples_(samples_of(*experiment_, regime_, kind_)),
+        env_(split_, experiment_->config.env) {}
+
+  py::ssize_t length() const { return split_.length(); }
+  py::ssize_t observation_size() const { return split_.observations.rows(); }
+  bool open_cycle() const { return experiment_->config.env.is_open_cycle(); }
+
+  py::tuple reset(Eigen::Index position) {
+    if (position < 0 || position >= split_.length()) {
+      throw InputError("options.position: " + std::to_string(position) + " is outside the split's samples 0.." +
+                       std::to_string(split_.length() - 1));
+    }
+    return py::make_tuple(observation(env_.seek(position)), sample_info(position));
+  }
+
+  py::tuple step(const py::array_t<float, py::array::c_style | py::array::forcecast>& action) {
+    if (action.size() != kActionSize) {
+      throw InputError("action: expected " + std::to_string(kActionSize) + " values, got " +
+                       std::to_string(action.size()));
+    }
+    const float* a = action.data();
+    for (int i = 0; i < kActionSize; ++i) {
+      if (!std::isfinite(a[i])) throw InputError("action: component " + std::to_string(i) + " is not finite");
+    }
+    const Eigen::Index t = env_.position();
+    const StepResult r = env_.step(a);
+    py::dict info = sample_info(t);
+    if (open_cycle()) {
+      info["warm_flow"] = r.info.controls.flow, info["flash_depth"] = r.info.controls.pressure;
+      info["cold_flow"] = r.info.controls.turbine;
+      info["net_kw"] = r.info.plant.net_kw, info["gross_kw"] = r.info.plant.gross_kw;
+      info["pumping_kw"] = r.info.plant.pumping_kw;
+      info["fresh_water_m3_per_day"] = r.info.plant.fresh_water_m3_per_day;
+      info["warm"] = split_.warm[static_cast<std::size_t>(t)], info["cold"] = split_.cold[static_cast<std::size_t>(t)];
+    } else {
+      info["f"] = r.info.controls.flow, info["p"] = r.info.controls.pressure, info["tau"] = r.info.controls.turbine;
+      info["power"] = r.info.power;
+    }
+    info["dt_hat"] = r.info.dt_hat;
+    return py::make_tuple(observation(r.observation), r.reward, r.terminated, r.truncated, info);
+  }
+
+  // The rewards of `actions` from the split's first sample, stepped in C++ alone: what a
+  // Python loop over step() must reproduce bit for bit.
+  py::array_t<double> rollout(const ActionArray& actions) {
+    const auto a = action_matrix(actions);
+    OtecEnv env(split_, experiment_->config.env);
+    env.reset();
+    std::vector<double> rewards;
+    for (Eigen::Index t = 0; t < a.cols(); ++t) {
+      const StepResult r = env.step(a.col(t).data());
+      rewards.push_back(r.reward);
+      if (r.truncated) break;
+    }
+    return owned(rewards);
+  }
+
+  // eval's number: the mean reward of one action per sample (Eq. 15), summed in order.
+  double mean_reward(const ActionArray& actions) const {
+    const auto a = action_matrix(actions);
+    if (a.cols() != split_.length()) {
+      throw InputError("actions: expected " + std::to_string(split_.length()) + " rows (one per sample), got " +
+                       std::to_string(a.cols()));
+    }
+    return otec::mean_reward(split_, a, experiment_->config.env);
+  }
+
+ private:
+  py::array_t<float> observation(const float* values) const {
+    py::array_t<float> out(observation_size());
+    std::memcpy(out.mutable_data(), values, static_cast<std::size_t>(observation_size()) * sizeof(float));
+    return out;
+  }
+
+  py::dict sample_info(Eigen::Index t) const {
+    const Sample& s = samples_[static_cast<std::size_t>(t)];
+    py::dict info;
+    info["regime"] = split_.regime;
+    info["position"] = t;
+    info["date"] = to_iso(s.time);
+    info["lat"] = s.lat, info["lon"] = s.lon;
+    return info;
+  }
+
+  ExperimentPtr experiment_;
+  std::size_t regime_;
+  Split kind_;
+  const RegimeSplit& split_;
+  const std::vector<Sample>& samples_;
+  OtecEnv env_;
+};
+
+py::array_t<float> owned(const Eigen::VectorXf& values) {
+  py::array_t<float> out(values.size());
+  if (values.size() > 0) std::memcpy(out.mutable_data(), values.data(), static_cast<std::size_t>(values.size()) * 4);
+  return out;
+}
+
+// A checkpoint's fields as Python values; the layers are cut from `parameters` in Python,
+// by the layout the README documents.
+py::dict checkpoint_fields(const std::string& path) {
+  const Checkpoint c = read_checkpoint(path);
+  py::dict d;
+  d["path"] = path;
+  d["format_version"] = c.format_version;
+  d["method"] = c.method, d["lambda_"] = c.lambda, d["seed"] = c.seed;
+  d["task_index"] = c.task_index, d["trained_through"] = c.trained_through, d["cycle"] = c.cycle;
+  d["observation_size"] = c.observation_size, d["action_size"] = c.action_size;
+  d["hidden"] = c.network.hidden, d["activation"] = c.network.activation;
+  d["parameters"] = owned(c.parameters);
+  d["regimes"] = c.regime_names;
+  py::list standardization;
+  for (const auto& z : c.standardization) {
+    py::dict s;
+    s["mean"] = owned(std::vector<double>(z.mean.begin(), z.mean.end()));
+    s["std"] = owned(std::vector<double>(z.std.begin(), z.std.end()));
+    s["cold_mean"] = z.cold_mean, s["cold_std"] = z.cold_std;
+    standardization.append(s);
+  }
+  d["standardization"] = standardization;
+  d["config"] = c.config_yaml;
+  d["task_order"] = c.task_order;
+  d["rewards"] = c.rewards;
+  return d;
+}
+
+}  // namespace
+}  // namespace otec::python
+
+PYBIND11_MODULE(_core, m) {
+  using otec::python::Env;
+  using otec::python::Experiment;
+  m.doc() = "otec-crl's C++ environment, regimes and checkpoints (use the otec_crl package)";
+  // Python users see warnings (a variable without units), not each regime's build log.
+  spdlog::set_level(spdlog::level::warn);
+  // The CLI's one-line messages, as exceptions a caller can catch by kind.
+  py::register_exception<otec::InputError>(m, "InputError", PyExc_ValueError);
+  py::register_exception<otec::RunError>(m, "RunError", PyExc_RuntimeError);
+
+  py::class_<Experiment, std::shared_ptr<Experiment>>(m, "Experiment")
+      .def(py::init([](const std::string& file, const std::vector<std::string>& overrides) {
+             return otec::python::make_experiment(otec::load_config(file, overrides));
+           }),
+           py::arg("config"), py::arg("overrides") = std::vector<std::string>{})
+      // A checkpoint's stored config; `origin` names it in errors.
+      .def_static(
+          "from_text",
+          [](const std::string& yaml, const std::string& origin) {
+            return otec::python::make_experiment(otec::load_config_text(yaml, origin));
+          },
+          py::arg("yaml"), py::arg("origin"))
+      .def_property_readonly("regime_names",
+                             [](const Experiment& e) {
+                               std::vector<std::string> names;
+                               for (const auto& r : e.data.regimes) names.push_back(r.config.name);
+                               return names;
+                             })
+      .def_property_readonly("config_yaml", [](const Experiment& e) { return otec::resolved_config_yaml(e.config); })
+      .def_property_readonly("plant", [](const Experiment& e) { return e.config.env.plant; })
+      .def("regime", [](const std::shared_ptr<Experiment>& e,
+                        const std::string& name) { return otec::python::regime_arrays(e, e->data.index_of(name)); })
+      .def("env", [](const std::shared_ptr<Experiment>& e, const std::string& regime, const std::string& split) {
+        return Env(e, regime, split);
+      });
+
+  py::class_<Env>(m, "Env")
+      .def_property_readonly("length", &Env::length)
+      .def_property_readonly("observation_size", &Env::observation_size)
+      .def_property_readonly("open_cycle", &Env::open_cycle)
+      .def("reset", &Env::reset, py::arg("position") = 0)
+      .def("step", &Env::step, py::arg("action"))
+      .def("rollout", &Env::rollout, py::arg("actions"))
+      .def("mean_reward", &Env::mean_reward, py::arg("actions"));
+
+  m.def("checkpoint_fields", &otec::python::checkpoint_fields, py::arg("path"));
+  m.attr("action_size") = otec::kActionSize;
+}

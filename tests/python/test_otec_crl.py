@@ -1,0 +1,337 @@
+"""The Python module otec_crl: the Gymnasium contract, the regimes' arrays, checkpoints and
+errors, against the C++ CLI (OTEC_CRL_BIN) and the repository's configs (OTEC_SOURCE_DIR).
+Run by ctest (label python) with PYTHONPATH=build/python."""
+
+import csv
+import os
+import subprocess
+import tempfile
+import unittest
+
+import numpy as np
+
+import otec_crl
+
+SOURCE = os.environ.get("OTEC_SOURCE_DIR", os.path.dirname(os.path.dirname(os.path.dirname(__file__))))
+BINARY = os.environ.get("OTEC_CRL_BIN", os.path.join(SOURCE, "build", "otec-crl"))
+PAPER = os.path.join(SOURCE, "configs", "paper.yaml")
+SMOKE = os.path.join(SOURCE, "configs", "smoke.yaml")
+OPEN_CYCLE = os.path.join(SOURCE, "configs", "open_cycle.yaml")
+PAPER_EXPERIMENT = otec_crl.Experiment(PAPER)
+RUN = tempfile.TemporaryDirectory()  # one PPO+EWC run of configs/paper.yaml, trained once for the checkpoint tests
+CHECKPOINT = os.path.join(RUN.name, "checkpoints", "ppo_ewc_l5000_s43", "after_T3.nc")
+
+
+def setUpModule():
+    subprocess.run([BINARY, "-q", "train", PAPER, "--methods", "ppo_ewc", "--seeds", "43", "--out", RUN.name,
+                    "--force"], check=True, capture_output=True)
+
+
+def tearDownModule():
+    RUN.cleanup()
+
+
+def cli_error(*args):
+    """The one line the CLI prints for bad input, without its "otec-crl: error: " prefix."""
+    run = subprocess.run([BINARY, *args], capture_output=True, text=True)
+    assert run.returncode == 2, (run.returncode, run.stderr)
+    lines = [line for line in run.stderr.splitlines() if line.startswith("otec-crl: error: ")]
+    assert len(lines) == 1, run.stderr
+    return lines[0][len("otec-crl: error: "):]
+
+
+def run_episode(env, act):
+    obs, info = env.reset()
+    steps = [(obs, None, False, False, info)]
+    while not (steps[-1][2] or steps[-1][3]):
+        steps.append(env.step(act(steps[-1][0])))
+    return steps
+
+
+class Spaces(unittest.TestCase):
+    def test_shapes_bounds_and_dtypes(self):
+        env = PAPER_EXPERIMENT.make_env("T2")
+        self.assertEqual(env.observation_space.shape, (4,))
+        self.assertEqual(env.observation_space.dtype, np.float32)
+        self.assertTrue(np.all(np.isneginf(env.observation_space.low)))
+        self.assertTrue(np.all(np.isposinf(env.observation_space.high)))
+        self.assertEqual(env.action_space.shape, (3,))
+        self.assertEqual(env.action_space.dtype, np.float32)
+        np.testing.assert_array_equal(env.action_space.low, [-1, -1, -1])
+        np.testing.assert_array_equal(env.action_space.high, [1, 1, 1])
+        self.assertIsNone(env.render_mode)
+        self.assertIsNone(env.render())
+
+    def test_cold_water_feature_widens_the_observation(self):
+        env = otec_crl.make_env(PAPER, "T1", features__cold_water=True)
+        self.assertEqual(env.observation_space.shape, (5,))
+        obs, _ = env.reset()
+        self.assertEqual(obs.shape, (5,))
+
+    def test_action_samples_are_seeded_and_inside_the_box(self):
+        env = PAPER_EXPERIMENT.make_env("T1")
+        env.action_space.seed(7)
+        first = [env.action_space.sample() for _ in range(50)]
+        env.action_space.seed(7)
+        again = [env.action_space.sample() for _ in range(50)]
+        np.testing.assert_array_equal(first, again)
+        self.assertTrue(all(env.action_space.contains(a) for a in first))
+        self.assertGreater(np.ptp(np.array(first)), 1.5)  # spread over [-1, 1], not a constant
+        self.assertFalse(env.action_space.contains(np.array([0, 0, 1.5], dtype=np.float32)))
+        self.assertFalse(env.action_space.contains(np.zeros(4, dtype=np.float32)))
+        self.assertTrue(env.observation_space.contains(env.reset()[0]))
+
+
+class ResetStep(unittest.TestCase):
+    def test_episode_walks_the_split_in_order_and_truncates_at_its_end(self):
+        env = PAPER_EXPERIMENT.make_env("T3", "eval")
+        arrays = PAPER_EXPERIMENT.regimes()["T3"]["eval"]
+        steps = run_episode(env, lambda obs: np.zeros(3, dtype=np.float32))
+        self.assertEqual(len(steps) - 1, arrays["size"])
+        self.assertEqual(env.length, arrays["size"])
+        for t, (obs, reward, terminated, truncated, info) in enumerate(steps[1:]):
+            self.assertIsInstance(obs, np.ndarray)
+            self.assertEqual(obs.dtype, np.float32)
+            self.assertIsInstance(reward, float)
+            self.assertIs(terminated, False)
+            self.assertIs(truncated, t == arrays["size"] - 1)
+            self.assertEqual(info["position"], t)
+            self.assertEqual(info["date"], arrays["dates"][t])
+            self.assertEqual(info["dt_hat"], arrays["dt_hat"][t])
+            # the next sample's observation; after truncation the last one again
+            np.testing.assert_array_equal(obs, arrays["observations"][min(t + 1, arrays["size"] - 1)])
+        np.testing.assert_array_equal(steps[0][0], arrays["observations"][0])
+        with self.assertRaisesRegex(RuntimeError, "call reset"):
+            env.step(np.zeros(3))
+
+    def test_step_before_reset_and_after_close_are_refused(self):
+        env = PAPER_EXPERIMENT.make_env("T1")
+        with self.assertRaisesRegex(RuntimeError, "call reset"):
+            env.step(np.zeros(3))
+        env.reset()
+        env.close()
+        with self.assertRaisesRegex(RuntimeError, "closed"):
+            env.reset()
+
+    def test_reset_with_a_seed_is_deterministic(self):
+        env = PAPER_EXPERIMENT.make_env("T2")
+
+        def first_steps(seed):
+            obs, info = env.reset(seed=seed)
+            draws = env.np_random.random(3)
+            out = [obs]
+            for _ in range(20):
+                out.append(env.step(np.array([0.3, -0.2, 0.9]))[0])
+            return np.array(out), draws
+
+        a, da = first_steps(11)
+        b, db = first_steps(11)
+        np.testing.assert_array_equal(a, b)
+        np.testing.assert_array_equal(da, db)
+        self.assertFalse(np.array_equal(da, first_steps(12)[1]))
+
+    def test_options_position_starts_the_episode_there(self):
+        env = PAPER_EXPERIMENT.make_env("T2", "eval")
+        arrays = PAPER_EXPERIMENT.regimes()["T2"]["eval"]
+        obs, info = env.reset(options={"position": 190})
+        np.testing.assert_array_equal(obs, arrays["observations"][190])
+        self.assertEqual(info["position"], 190)
+        truncated = [env.step(np.zeros(3))[3] for _ in range(5)]
+        self.assertEqual(truncated, [False, False, False, False, True])
+        with self.assertRaisesRegex(otec_crl.InputError, "options.position: 195 is outside"):
+            env.reset(options={"position": 195})
+
+    def test_info_carries_the_controls_of_eq_3(self):
+        env = PAPER_EXPERIMENT.make_env("T1")
+        env.reset()
+        _, reward, _, _, info = env.step(np.array([0.5, -1.5, -0.25], dtype=np.float64))
+        self.assertEqual((info["f"], info["p"], info["tau"]), (0.75, 0.0, 0.375))  # affine map, clipped
+        alpha = 0.0  # T1's flow penalty; β = 0 too
+        self.assertAlmostEqual(info["power"], info["dt_hat"] * 0.75 * 0.375 - 0.1 * 0.75**2, places=12)
+        self.assertAlmostEqual(reward, info["power"] - alpha * 0.75, places=12)
+
+    def test_bad_actions_raise(self):
+        env = PAPER_EXPERIMENT.make_env("T1")
+        env.reset()
+        with self.assertRaisesRegex(otec_crl.InputError, "action: expected 3 values, got 2"):
+            env.step(np.zeros(2))
+        with self.assertRaisesRegex(otec_crl.InputError, "action: component 1 is not finite"):
+            env.step(np.array([0.0, np.nan, 0.0]))
+
+    def test_open_cycle_plant_reports_its_kilowatts(self):
+        env = otec_crl.make_env(OPEN_CYCLE, "T2", "eval")
+        obs, _ = env.reset()
+        _, reward, _, _, info = env.step(np.array([1.0, -0.5, 1.0]))  # a shallow flash: the turbine has a drop
+        for key in ("warm_flow", "flash_depth", "cold_flow", "net_kw", "gross_kw", "pumping_kw",
+                    "fresh_water_m3_per_day", "warm", "cold"):
+            self.assertIn(key, info)
+        self.assertEqual((info["warm_flow"], info["flash_depth"], info["cold_flow"]), (1.0, 0.25, 1.0))
+        vacuum_loss = 0.03  # plant.vacuum_loss: vacuum and degassing power, a fraction of the gross
+        self.assertAlmostEqual(info["net_kw"], info["gross_kw"] * (1 - vacuum_loss) - info["pumping_kw"], places=9)
+        self.assertGreater(info["gross_kw"], 0.0)
+        self.assertGreater(info["fresh_water_m3_per_day"], 0.0)
+        self.assertGreater(info["warm"], info["cold"])
+
+
+class Parity(unittest.TestCase):
+    def test_random_rollout_equals_the_cpp_env_bit_for_bit(self):
+        env = PAPER_EXPERIMENT.make_env("T4", "train")
+        env.action_space.seed(3)
+        env.reset(seed=3)
+        actions, rewards = [], []
+        for t in range(env.length):
+            a = env.action_space.sample()
+            actions.append(a)
+            rewards.append(env.step(a)[1])
+        actions = np.array(actions)
+        np.testing.assert_array_equal(np.array(rewards), env.rollout_rewards(actions))
+        self.assertEqual(sum(rewards) / len(rewards), env.mean_reward(actions))
+
+    def test_checkpoint_policy_reproduces_eval(self):
+        with tempfile.TemporaryDirectory() as out:
+            folder = os.path.dirname(CHECKPOINT)
+            subprocess.run([BINARY, "eval", "--checkpoints", folder, "--all", "--out", out], check=True,
+                           capture_output=True)
+            with open(os.path.join(out, "rewards.csv"), newline="") as f:
+                rows = list(csv.DictReader(f))
+        c = otec_crl.load_checkpoint(CHECKPOINT)
+        experiment = otec_crl.Experiment.from_checkpoint(c)
+        for regime in experiment.regime_names:
+            row = next(r for r in rows if r["trained_through"] == "T3" and r["task"] == regime)
+            env = experiment.make_env(regime, "eval")
+            rewards = [s[1] for s in run_episode(env, c.policy)[1:]]
+            self.assertLess(abs(sum(rewards) / len(rewards) - float(row["avg_reward"])), 1e-6)
+            # The batch policy over the split is the same actions.
+            arrays = experiment.regimes()[regime]["eval"]
+            self.assertLess(abs(env.mean_reward(c.policy(arrays["observations"])) - float(row["avg_reward"])), 1e-6)
+
+    def test_the_layout_matters_row_major_weights_miss_eval(self):
+        # A check that the parity can fail: the reading the README warns against.
+        c = otec_crl.load_checkpoint(CHECKPOINT)
+        arrays = PAPER_EXPERIMENT.regimes()["T2"]["eval"]
+        env = PAPER_EXPERIMENT.make_env("T2", "eval")
+        right = env.mean_reward(c.policy(arrays["observations"]))
+        c.actor = [(w.ravel(order="F").reshape(w.shape, order="C"), b) for w, b in c.actor]
+        self.assertGreater(abs(env.mean_reward(c.policy(arrays["observations"])) - right), 1e-3)
+
+
+class Regimes(unittest.TestCase):
+    def test_arrays_match_the_cli_feature_dump(self):
+        regimes = otec_crl.regimes(PAPER)
+        self.assertEqual(list(regimes), ["T1", "T2", "T3", "T4"])
+        with tempfile.TemporaryDirectory() as out:
+            path = os.path.join(out, "features.csv")
+            subprocess.run([BINARY, "regimes", PAPER, "--out", out, "--features", path], check=True,
+                           capture_output=True)
+            with open(path, newline="") as f:
+                rows = list(csv.DictReader(f))
+            with open(os.path.join(out, "regimes.csv"), newline="") as f:
+                table = {r["regime"]: r for r in csv.DictReader(f)}
+        for name, regime in regimes.items():
+            for split in ("train", "eval"):
+                arrays = regime[split]
+                mine = [r for r in rows if r["regime"] == name and r["split"] == split]
+                self.assertEqual(len(mine), arrays["size"])
+                self.assertEqual(arrays["features"].shape, (arrays["size"], 4))
+                self.assertEqual(arrays["observations"].dtype, np.float32)
+                for i in (0, arrays["size"] // 2, arrays["size"] - 1):
+                    self.assertEqual(mine[i]["time"], arrays["dates"][i])
+                    self.assertAlmostEqual(float(mine[i]["mean"]), arrays["features"][i, 0], places=9)
+                    self.assertAlmostEqual(float(mine[i]["lat"]), arrays["lat"][i], places=9)
+                    self.assertAlmostEqual(float(mine[i]["z_max"]), float(arrays["observations"][i, 3]), places=5)
+            z = (regime["train"]["features"] - regime["standardization"]["mean"]) / regime["standardization"]["std"]
+            np.testing.assert_allclose(regime["train"]["observations"], z, rtol=0, atol=1e-5)
+            self.assertAlmostEqual(regime["eval"]["oracle"], float(table[name]["oracle_eval"]), places=9)
+            self.assertAlmostEqual(regime["eval"]["random"], float(table[name]["random_eval"]), places=9)
+            self.assertEqual(regime["eval"]["oracle"], sum(regime["eval"]["oracle_rewards"]) / regime["eval"]["size"])
+
+    def test_arrays_are_read_only_views_that_outlive_their_experiment(self):
+        arrays = otec_crl.Experiment(PAPER).regimes()["T1"]["train"]  # the Experiment is dropped here
+        for key in ("observations", "dt_hat", "features", "lat"):
+            self.assertFalse(arrays[key].flags.owndata, key)
+            self.assertFalse(arrays[key].flags.writeable, key)
+        with self.assertRaises(ValueError):
+            arrays["dt_hat"][0] = 1.0
+        self.assertTrue(np.all(np.isfinite(arrays["observations"])))
+        self.assertEqual(arrays["observations"].shape, (arrays["size"], 4))
+
+
+class Checkpoints(unittest.TestCase):
+    def test_round_trip_from_a_fresh_training(self):
+        with tempfile.TemporaryDirectory() as out:
+            subprocess.run([BINARY, "train", SMOKE, "--out", out, "--set", "experiment.seeds=[5]", "--set",
+                            "experiment.methods=[ppo]"], check=True, capture_output=True)
+            folder = os.path.join(out, "checkpoints", "ppo_l0_s5")
+            names = sorted(os.listdir(folder))
+            c = otec_crl.load_checkpoint(os.path.join(folder, names[-1]))
+            self.assertEqual((c.method, c.lambda_, c.seed), ("ppo", 0.0, 5))
+            self.assertEqual(c.trained_through, c.task_order[-1])
+            self.assertEqual(c.config, open(os.path.join(out, "config.resolved.yaml")).read())
+            # The R row eval computes from the checkpoint is the row train wrote for it.
+            experiment = otec_crl.Experiment.from_checkpoint(c)
+            for k, regime in enumerate(experiment.regime_names):
+                obs = experiment.regimes()[regime]["eval"]["observations"]
+                mean = experiment.make_env(regime, "eval").mean_reward(c.policy(obs))
+                self.assertLess(abs(mean - c.rewards[-1][k]), 1e-6)
+
+    def test_the_readme_layout_read_with_netcdf4(self):
+        try:
+            import netCDF4
+        except ImportError:
+            self.skipTest("python3-netcdf4 is not installed")
+        c = otec_crl.load_checkpoint(CHECKPOINT)
+        with netCDF4.Dataset(CHECKPOINT) as nc:
+            flat = nc["parameters"][:].data
+            np.testing.assert_array_equal(flat, c.parameters)
+            np.testing.assert_array_equal(nc["log_std"][:].data, c.log_std)
+            self.assertEqual(nc.log_std_offset, c.log_std_offset)
+            self.assertEqual(nc.critic_offset, c.critic_offset)
+            self.assertEqual(nc.config_yaml, c.config)
+            np.testing.assert_array_equal(nc["standardization_mean"][:].data[1], c.standardization[1]["mean"])
+            # The README's reading: per layer "out x in", weight column-major then bias.
+            offset = 0
+            for (weight, bias), shape in zip(c.actor, nc.actor_layers.split(",")):
+                rows, cols = (int(v) for v in shape.split("x"))
+                w = flat[offset:offset + rows * cols].reshape((rows, cols), order="F")
+                offset += rows * cols
+                np.testing.assert_array_equal(w, weight)
+                np.testing.assert_array_equal(flat[offset:offset + rows], bias)
+                offset += rows
+            self.assertEqual(offset, nc.log_std_offset)
+        self.assertEqual([w.shape for w, _ in c.actor], [(256, 4), (256, 256), (3, 256)])
+        self.assertEqual([w.shape for w, _ in c.critic], [(256, 4), (256, 256), (1, 256)])
+
+    def test_a_file_that_is_not_a_checkpoint_raises_input_error(self):
+        with self.assertRaisesRegex(otec_crl.InputError, "configs/paper.yaml"):
+            otec_crl.load_checkpoint(PAPER)
+
+
+class Errors(unittest.TestCase):
+    def test_config_errors_carry_the_cli_message(self):
+        with tempfile.TemporaryDirectory() as out:
+            bad = os.path.join(out, "bad.yaml")
+            with open(bad, "w") as f:
+                f.write("ppo:\n  n_steps: 0\n")
+            cases = [
+                ((bad,), {}, ("regimes", bad)),
+                ((PAPER,), {"ppo__gamma": 2}, ("regimes", PAPER, "--set", "ppo.gamma=2")),
+                ((os.path.join(out, "missing.yaml"),), {}, ("regimes", os.path.join(out, "missing.yaml"))),
+                ((PAPER,), {"ppo__gama": 0.9}, ("regimes", PAPER, "--set", "ppo.gama=0.9")),
+            ]
+            for args, overrides, cli in cases:
+                with self.assertRaises(otec_crl.InputError) as caught:
+                    otec_crl.make_env(*args, "T1", **overrides)
+                self.assertEqual(str(caught.exception), cli_error(*cli))
+                self.assertIsInstance(caught.exception, ValueError)
+
+    def test_unknown_regime_and_split(self):
+        with self.assertRaisesRegex(otec_crl.InputError, r"no regime 'T9' \(have: T1, T2, T3, T4\)"):
+            PAPER_EXPERIMENT.make_env("T9")
+        with self.assertRaisesRegex(otec_crl.InputError, "split: 'test' is not train or eval"):
+            PAPER_EXPERIMENT.make_env("T1", "test")
+        with self.assertRaisesRegex(ValueError, "render_mode"):
+            PAPER_EXPERIMENT.make_env("T1", render_mode="human")
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=2)
