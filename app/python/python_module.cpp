@@ -149,13 +149,8 @@ Eigen::Map<const Eigen::MatrixXf> action_matrix(const ActionArray& actions) {
 
 class Env {
  public:
-  Env(ExperimentPtr experiment, const std::string& regime, const std::string& split)
-      : experiment_(std::move(experiment)),
-        regime_(experiment_->data.index_of(regime)),
-        kind_(parse_split(split)),
-        split_(split_of(*experiment_, regime_, kind_)),
-        samples_(samples_of(*experiment_, regime_, kind_)),
-        env_(split_, experiment_->config.env) {}
+  Env(const ExperimentPtr& experiment, const std::string& regime, const std::string& split)
+      : Env(experiment, experiment->data.index_of(regime), parse_split(split)) {}
 
   py::ssize_t length() const { return split_.length(); }
   py::ssize_t observation_size() const { return split_.observations.rows(); }
@@ -238,9 +233,13 @@ class Env {
     return info;
   }
 
+  Env(ExperimentPtr experiment, std::size_t regime, Split split)
+      : experiment_(std::move(experiment)),
+        split_(split_of(*experiment_, regime, split)),
+        samples_(samples_of(*experiment_, regime, split)),
+        env_(split_, experiment_->config.env) {}
+
   ExperimentPtr experiment_;
-  std::size_t regime_;
-  Split kind_;
   const RegimeSplit& split_;
   const std::vector<Sample>& samples_;
   OtecEnv env_;
