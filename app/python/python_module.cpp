@@ -247,7 +247,8 @@ class Env {
 
 py::array_t<float> owned(const Eigen::VectorXf& values) {
   py::array_t<float> out(values.size());
-  if (values.size() > 0) std::memcpy(out.mutable_data(), values.data(), static_cast<std::size_t>(values.size()) * 4);
+  if (values.size() > 0)
+    std::memcpy(out.mutable_data(), values.data(), static_cast<std::size_t>(values.size()) * sizeof(float));
   return out;
 }
 
