@@ -1,6 +1,7 @@
 #include "core/nn/mlp.hpp"
 
 #include <algorithm>
+#include <type_traits>
 
 #include "core/common/errors.hpp"
 
@@ -36,7 +37,8 @@ Eigen::Index MlpShape::widest() const {
 }
 
 template <typename Scalar>
-MlpWorkspace<Scalar>::MlpWorkspace(const MlpShape& shape, Eigen::Index max_batch) {
+MlpWorkspace<Scalar>::MlpWorkspace(const MlpShape& shape, Eigen::Index max_batch)
+    : gemm_scratch(shape.widest(), max_batch) {
   for (const auto& layer : shape.layers()) {
     activations.emplace_back(Matrix::Zero(layer.out, max_batch));
     deltas.emplace_back(Matrix::Zero(layer.out, max_batch));
@@ -54,6 +56,33 @@ using ConstVectorMap = Eigen::Map<const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>
 template <typename Scalar>
 using VectorMap = Eigen::Map<Eigen::Matrix<Scalar, Eigen::Dynamic, 1>>;
 
+// The minibatch products: float through the kernels of core/nn/gemm (bit-identical to Eigen,
+// faster), double — the finite-difference checks' precision — through Eigen itself.
+template <typename A, typename B, typename C>
+void multiply(const A& a, const B& b, C& c) {
+  if constexpr (std::is_same_v<typename A::Scalar, float>) {
+    product(a, b, c);
+  } else {
+    c.noalias() = a * b;
+  }
+}
+template <typename A, typename B, typename C>
+void multiply_add_transposed_rhs(const A& a, const B& b, C& c) {
+  if constexpr (std::is_same_v<typename A::Scalar, float>) {
+    product_add_transposed_rhs(a, b, c);
+  } else {
+    c.noalias() += a * b.transpose();
+  }
+}
+template <typename A, typename B, typename C>
+void multiply_transposed_lhs(const A& a, const B& b, C& c, GemmScratch& scratch) {
+  if constexpr (std::is_same_v<typename A::Scalar, float>) {
+    product_transposed_lhs(a, b, c, scratch);
+  } else {
+    c.noalias() = a.transpose() * b;
+  }
+}
+
 }  // namespace
 
 template <typename Scalar>
@@ -68,9 +97,9 @@ auto Mlp<Scalar>::forward(const Scalar* params, const ConstMatrixRef& input, Mlp
     const ConstVectorMap<Scalar> b(params + layer.bias_offset, layer.out);
     auto z = ws.activations[l].leftCols(batch);
     if (l == 0) {
-      z.noalias() = w * input;
+      multiply(w, input, z);
     } else {
-      z.noalias() = w * ws.activations[l - 1].leftCols(batch);
+      multiply(w, ws.activations[l - 1].leftCols(batch), z);
     }
     z.colwise() += b;
     if (l + 1 < layers.size()) {
@@ -107,13 +136,13 @@ void Mlp<Scalar>::backpropagate(const Scalar* params, const ConstMatrixRef& inpu
       gw.noalias() += delta.cwiseAbs() * below().cwiseAbs().transpose();
       gb += delta.cwiseAbs().rowwise().sum();
     } else {
-      gw.noalias() += delta * below().transpose();
+      multiply_add_transposed_rhs(delta, below(), gw);
       gb += delta.rowwise().sum();
     }
     if (l == 0) break;
     const ConstMap<Scalar> w(params + layer.weight_offset, layer.out, layer.in);
     auto previous = ws.deltas[l - 1].leftCols(batch);
-    previous.noalias() = w.transpose() * delta;
+    multiply_transposed_lhs(w, delta, previous, ws.gemm_scratch);
     const auto a = ws.activations[l - 1].leftCols(batch);
     if (shape_.activation() == Activation::relu) {
       previous = (a.array() > Scalar(0)).select(previous, Scalar(0));

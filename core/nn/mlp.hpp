@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/common/rng.hpp"
+#include "core/nn/gemm.hpp"
 
 namespace otec {
 
@@ -43,6 +44,7 @@ struct MlpWorkspace {
   MlpWorkspace(const MlpShape& shape, Eigen::Index max_batch);
   std::vector<Matrix> activations;  // per layer: out × max_batch (last = network output)
   std::vector<Matrix> deltas;       // per layer: out × max_batch
+  GemmScratch gemm_scratch;         // the transposes of the input-gradient product
   Eigen::Index batch = 0;           // samples in the last forward
 };
 

@@ -1,0 +1,289 @@
+#include "core/nn/gemm.hpp"
+
+#include <algorithm>
+#include <optional>
+
+#if defined(EIGEN_VECTORIZE_AVX512)
+#include <immintrin.h>
+#define OTEC_GEMM_KERNELS 1
+// GCC 12 reports its own AVX-512 intrinsics (_mm512_set1_ps, ...) as reading an uninitialized
+// value once they are inlined here (GCC bug 105593); the report is about the header, not us.
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ < 13
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#endif
+#else
+#define OTEC_GEMM_KERNELS 0
+#endif
+
+namespace otec {
+
+#if OTEC_GEMM_KERNELS
+namespace {
+
+using Index = Eigen::Index;
+
+// Eigen's float GEMM kernel with AVX-512: row panels of 3 packets of 16 (mr = 48), 4 columns.
+using EigenTraits = Eigen::internal::gebp_traits<float, float>;
+static_assert(EigenTraits::LhsProgress == 16 && EigenTraits::mr == 48 && EigenTraits::nr == 4,
+              "the kernels follow Eigen 3.4's AVX-512 float GEMM; update them with Eigen");
+constexpr Index kPacket = 16;
+
+// How Eigen blocks an m×n×k product (rows m of the result): depth blocks of kc, row chunks of mc.
+struct EigenBlocking {
+  Index depth_block = 0;
+  Index row_chunk = 0;
+};
+
+// Eigen's blocking when it runs the product through its blocked GEMM with every row chunk a
+// whole number of packets and whole 4-column panels — the cases the kernels reproduce;
+// nothing otherwise (Eigen then takes other paths: coefficient-wise products below
+// EIGEN_GEMM_TO_COEFFBASED_THRESHOLD, GEMV for a vector result, or remainder kernels).
+std::optional<EigenBlocking> eigen_blocking(Index m, Index n, Index k) {
+  if (m <= 1 || n <= 1 || k == 0 || m + n + k < 20 || n % 4 != 0) return std::nullopt;
+  Index kc = k, mc = m, nc = n;
+  Eigen::internal::computeProductBlockingSizes<float, float, 1, Index>(kc, mc, nc, 1);
+  mc = std::min(m, mc);
+  if (mc % kPacket != 0 || (m % mc) % kPacket != 0) return std::nullopt;
+  return EigenBlocking{kc, mc};
+}
+
+// Within a row chunk of `rows`, Eigen's kernel sums rows [0, sequential_rows) as one chain per
+// element (panels of 3 and 2 packets) and the rest (one packet) with two accumulators.
+Index sequential_rows(Index rows) {
+  const Index three = rows / (3 * kPacket) * (3 * kPacket);
+  return three + (rows - three) / (2 * kPacket) * (2 * kPacket);
+}
+
+// c(i,j) (+)= Σ_k A(i,k)·B(k,j) over one depth block, A(i,k) = a[i + k·lda] (packets along i),
+// B(k,j) = b[k·b_row + j·b_col] (broadcast), c column-major.
+struct Operands {
+  const float* a;
+  Index lda;
+  const float* b;
+  Index b_row, b_col;
+  float* c;
+  Index ldc;
+};
+
+// One P-packet × NR tile over depth [k0, k0 + depth). Sequential: acc = fma(a, b, acc) for
+// k in order. Paired (Eigen's one-packet panel): even steps of the 8-step peeled part into
+// acc, odd steps into a second accumulator, the two added, then the remaining steps into acc.
+// Either way the block's sum is then added to c (or to zero, for the first block of c = a·b),
+// as Eigen adds alpha·acc with alpha = 1.
+template <int P, int NR, bool Paired>
+inline void tile(const Operands& o, Index i, Index j, Index k0, Index depth, bool accumulate) {
+  __m512 acc[P][NR];
+  for (int p = 0; p < P; ++p)
+    for (int q = 0; q < NR; ++q) acc[p][q] = _mm512_setzero_ps();
+  const float* a = o.a + i + k0 * o.lda;
+  const float* b = o.b + k0 * o.b_row + j * o.b_col;
+  const auto step = [&](Index k, __m512(&into)[P][NR]) {
+    __m512 column[P];
+    for (int p = 0; p < P; ++p) column[p] = _mm512_loadu_ps(a + k * o.lda + kPacket * p);
+    for (int q = 0; q < NR; ++q) {
+      const __m512 broadcast = _mm512_set1_ps(b[k * o.b_row + q * o.b_col]);
+      for (int p = 0; p < P; ++p) into[p][q] = _mm512_fmadd_ps(column[p], broadcast, into[p][q]);
+    }
+  };
+  Index k = 0;
+  if constexpr (Paired) {
+    __m512 odd[P][NR];
+    for (int p = 0; p < P; ++p)
+      for (int q = 0; q < NR; ++q) odd[p][q] = _mm512_setzero_ps();
+    for (const Index peeled = depth & ~Index(7); k < peeled; k += 2) {
+      step(k, acc);
+      step(k + 1, odd);
+    }
+    for (int p = 0; p < P; ++p)
+      for (int q = 0; q < NR; ++q) acc[p][q] = _mm512_add_ps(acc[p][q], odd[p][q]);
+  }
+  for (; k < depth; ++k) step(k, acc);
+  for (int q = 0; q < NR; ++q) {
+    float* c = o.c + i + (j + q) * o.ldc;
+    for (int p = 0; p < P; ++p) {
+      const __m512 before = accumulate ? _mm512_loadu_ps(c + kPacket * p) : _mm512_setzero_ps();
+      _mm512_storeu_ps(c + kPacket * p, _mm512_add_ps(before, acc[p][q]));
+    }
+  }
+}
+
+// Rows [i, i + P packets) × columns [col_begin, col_end) (a multiple of 4).
+template <int P, bool Paired>
+void panel(const Operands& o, Index i, Index col_begin, Index col_end, Index k0, Index depth, bool accumulate) {
+  Index j = col_begin;
+  for (; j + 8 <= col_end; j += 8) tile<P, 8, Paired>(o, i, j, k0, depth, accumulate);
+  for (; j < col_end; j += 4) tile<P, 4, Paired>(o, i, j, k0, depth, accumulate);
+}
+
+// Rows [row_begin, row_end) (whole packets) × columns [col_begin, col_end), in panels of 3
+// packets but 4 packets as 2 + 2: a 1-packet panel has too few accumulators to keep both FMA
+// pipes busy.
+template <bool Paired>
+void tiles(const Operands& o, Index row_begin, Index row_end, Index col_begin, Index col_end, Index k0, Index depth,
+           bool accumulate) {
+  Index i = row_begin;
+  for (; i + 3 * kPacket <= row_end && row_end - i != 4 * kPacket; i += 3 * kPacket)
+    panel<3, Paired>(o, i, col_begin, col_end, k0, depth, accumulate);
+  for (; i + 2 * kPacket <= row_end; i += 2 * kPacket)
+    panel<2, Paired>(o, i, col_begin, col_end, k0, depth, accumulate);
+  for (; i < row_end; i += kPacket) panel<1, Paired>(o, i, col_begin, col_end, k0, depth, accumulate);
+}
+
+// o.c (m×n) (+)= A·B with Eigen's order for a product whose result rows are these rows.
+void multiply(const Operands& o, Index m, Index n, Index k, const EigenBlocking& blocking, bool accumulate) {
+  for (Index i2 = 0; i2 < m; i2 += blocking.row_chunk) {
+    const Index rows = std::min(blocking.row_chunk, m - i2);
+    const Index paired = i2 + sequential_rows(rows);
+    for (Index k2 = 0; k2 < k; k2 += blocking.depth_block) {
+      const Index depth = std::min(blocking.depth_block, k - k2);
+      const bool add = accumulate || k2 > 0;
+      tiles<false>(o, i2, paired, 0, n, k2, depth, add);
+      tiles<true>(o, paired, i2 + rows, 0, n, k2, depth, add);
+    }
+  }
+}
+
+// c = a·b for a single column b (m × k times k × 1), in the order of Eigen 3.4's column-major
+// GEMV: columns in chunks (16 when k ≥ 128, all k otherwise), one fused multiply-add chain
+// per chunk and element, the chunk sums added to c (zero first) in turn. Eigen walks each
+// chunk in row panels of 8 packets; here each column of a panel of up to 16 packets is one
+// contiguous read, so the matrix streams through in memory order.
+template <int P>
+inline void gemv_panel(const float* a, Index lda, Index k, const float* b, Index chunk, float* c) {
+  for (Index j2 = 0; j2 < k; j2 += chunk) {
+    __m512 acc[P];
+    for (int p = 0; p < P; ++p) acc[p] = _mm512_setzero_ps();
+    for (Index j = j2, end = std::min(j2 + chunk, k); j < end; ++j) {
+      const __m512 broadcast = _mm512_set1_ps(b[j]);
+      for (int p = 0; p < P; ++p)
+        acc[p] = _mm512_fmadd_ps(_mm512_loadu_ps(a + j * lda + kPacket * p), broadcast, acc[p]);
+    }
+    for (int p = 0; p < P; ++p) {
+      const __m512 before = j2 > 0 ? _mm512_loadu_ps(c + kPacket * p) : _mm512_setzero_ps();
+      _mm512_storeu_ps(c + kPacket * p, _mm512_add_ps(before, acc[p]));
+    }
+  }
+}
+
+void gemv(const float* a, Index lda, Index m, Index k, const float* b, float* c) {
+  const Index chunk = k < 128 ? k : (lda * static_cast<Index>(sizeof(float)) < 32000 ? 16 : 4);
+  Index i = 0;
+  for (; i + 16 * kPacket <= m; i += 16 * kPacket) gemv_panel<16>(a + i, lda, k, b, chunk, c + i);
+  for (; i + 4 * kPacket <= m; i += 4 * kPacket) gemv_panel<4>(a + i, lda, k, b, chunk, c + i);
+  for (; i < m; i += kPacket) gemv_panel<1>(a + i, lda, k, b, chunk, c + i);
+}
+
+// Columns j of block 16×16 (s, column stride lds) become rows of d (column stride ldd).
+inline void transpose16(const float* s, Index lds, float* d, Index ldd) {
+  __m512 r[16], t[16];
+  for (int i = 0; i < 16; ++i) r[i] = _mm512_loadu_ps(s + i * lds);
+  for (int i = 0; i < 16; i += 2) {
+    t[i] = _mm512_unpacklo_ps(r[i], r[i + 1]);
+    t[i + 1] = _mm512_unpackhi_ps(r[i], r[i + 1]);
+  }
+  for (int i = 0; i < 16; i += 4) {
+    r[i] = _mm512_shuffle_ps(t[i], t[i + 2], 0x44);
+    r[i + 1] = _mm512_shuffle_ps(t[i], t[i + 2], 0xEE);
+    r[i + 2] = _mm512_shuffle_ps(t[i + 1], t[i + 3], 0x44);
+    r[i + 3] = _mm512_shuffle_ps(t[i + 1], t[i + 3], 0xEE);
+  }
+  for (int i = 0; i < 4; ++i) {
+    t[i] = _mm512_shuffle_f32x4(r[i], r[4 + i], 0x88);
+    t[4 + i] = _mm512_shuffle_f32x4(r[i], r[4 + i], 0xDD);
+    t[8 + i] = _mm512_shuffle_f32x4(r[8 + i], r[12 + i], 0x88);
+    t[12 + i] = _mm512_shuffle_f32x4(r[8 + i], r[12 + i], 0xDD);
+  }
+  for (int i = 0; i < 4; ++i) {
+    r[i] = _mm512_shuffle_f32x4(t[i], t[8 + i], 0x88);
+    r[8 + i] = _mm512_shuffle_f32x4(t[i], t[8 + i], 0xDD);
+    r[4 + i] = _mm512_shuffle_f32x4(t[4 + i], t[12 + i], 0x88);
+    r[12 + i] = _mm512_shuffle_f32x4(t[4 + i], t[12 + i], 0xDD);
+  }
+  for (int i = 0; i < 16; ++i) _mm512_storeu_ps(d + i * ldd, r[i]);
+}
+
+// d (cols × rows, column stride ldd) = sᵀ for s (rows × cols, column stride lds).
+void transpose(const float* s, Index rows, Index cols, Index lds, float* d, Index ldd) {
+  const Index rows16 = rows / 16 * 16, cols16 = cols / 16 * 16;
+  for (Index j = 0; j < cols16; j += 16)
+    for (Index i = 0; i < rows16; i += 16) transpose16(s + i + j * lds, lds, d + j + i * ldd, ldd);
+  for (Index j = 0; j < cols; ++j) {
+    for (Index i = j < cols16 ? rows16 : 0; i < rows; ++i) d[j + i * ldd] = s[i + j * lds];
+  }
+}
+
+}  // namespace
+
+bool gemm_kernels_available() { return true; }
+
+void product(const ConstMatrixRefF& a, const ConstMatrixRefF& b, MatrixRefF c) {
+  const Index m = a.rows(), k = a.cols();
+  // Eigen multiplies by one column with its GEMV once the sizes pass its coefficient-wise
+  // threshold; the rows must be whole packets (Eigen's remainder rows take another path).
+  if (b.cols() == 1 && m > 1 && k > 0 && m + k + 1 >= 20 && m % kPacket == 0) {
+    gemv(a.data(), a.outerStride(), m, k, b.data(), c.data());
+    return;
+  }
+  const auto blocking = eigen_blocking(a.rows(), b.cols(), a.cols());
+  if (!blocking) {
+    c.noalias() = a * b;
+    return;
+  }
+  const Operands o{a.data(), a.outerStride(), b.data(), 1, b.outerStride(), c.data(), c.outerStride()};
+  multiply(o, a.rows(), b.cols(), a.cols(), *blocking, false);
+}
+
+void product_add_transposed_rhs(const ConstMatrixRefF& a, const ConstMatrixRefF& b, MatrixRefF c) {
+  const auto blocking = eigen_blocking(a.rows(), b.rows(), a.cols());
+  if (!blocking) {
+    c.noalias() += a * b.transpose();
+    return;
+  }
+  const Operands o{a.data(), a.outerStride(), b.data(), b.outerStride(), 1, c.data(), c.outerStride()};
+  multiply(o, a.rows(), b.rows(), a.cols(), *blocking, true);
+}
+
+void product_transposed_lhs(const ConstMatrixRefF& a, const ConstMatrixRefF& b, MatrixRefF c, GemmScratch& scratch) {
+  const Index m = a.cols(), n = b.cols(), k = a.rows();
+  const auto blocking = eigen_blocking(m, n, k);
+  const auto room = static_cast<std::size_t>(n * std::max(k, m));
+  if (!blocking || n % kPacket != 0 || scratch.rhs_transposed.size() < room ||
+      scratch.product_transposed.size() < room) {
+    c.noalias() = a.transpose() * b;
+    return;
+  }
+  // cᵀ (n × m) = bᵀ·a: packets run along the n columns of b, a(k, i) is broadcast, and
+  // Eigen's row panels of c become column panels of cᵀ.
+  float* bt = scratch.rhs_transposed.data();
+  float* ct = scratch.product_transposed.data();
+  transpose(b.data(), k, n, b.outerStride(), bt, n);
+  const Operands o{bt, n, a.data(), 1, a.outerStride(), ct, n};
+  for (Index i2 = 0; i2 < m; i2 += blocking->row_chunk) {
+    const Index rows = std::min(blocking->row_chunk, m - i2);
+    const Index paired = i2 + sequential_rows(rows);
+    for (Index k2 = 0; k2 < k; k2 += blocking->depth_block) {
+      const Index depth = std::min(blocking->depth_block, k - k2);
+      tiles<false>(o, 0, n, i2, paired, k2, depth, k2 > 0);
+      tiles<true>(o, 0, n, paired, i2 + rows, k2, depth, k2 > 0);
+    }
+  }
+  transpose(ct, n, m, n, c.data(), c.outerStride());
+}
+
+#else  // no AVX-512: Eigen's own products
+
+bool gemm_kernels_available() { return false; }
+
+void product(const ConstMatrixRefF& a, const ConstMatrixRefF& b, MatrixRefF c) { c.noalias() = a * b; }
+
+void product_add_transposed_rhs(const ConstMatrixRefF& a, const ConstMatrixRefF& b, MatrixRefF c) {
+  c.noalias() += a * b.transpose();
+}
+
+void product_transposed_lhs(const ConstMatrixRefF& a, const ConstMatrixRefF& b, MatrixRefF c, GemmScratch&) {
+  c.noalias() = a.transpose() * b;
+}
+
+#endif
+
+}  // namespace otec
