@@ -59,6 +59,23 @@ TEST_CASE("product equals Eigen's a * b bit for bit", "[nn][gemm]") {
   }
 }
 
+TEST_CASE("product with a bias and ReLU epilogue equals Eigen's three passes bit for bit", "[nn][gemm]") {
+  Rng rng(16);
+  for (const Shape& s : kShapes) {
+    CAPTURE(s.m, s.n, s.k);
+    const MatrixXf a = random_matrix(s.m, s.k, rng), b = random_matrix(s.k, s.n, rng);
+    const Eigen::VectorXf bias = random_matrix(s.m, 1, rng);
+    for (const bool relu : {false, true}) {
+      MatrixXf expected(s.m, s.n), got(s.m, s.n);
+      expected.noalias() = a * b;
+      expected.colwise() += bias;
+      if (relu) expected = expected.cwiseMax(0.0F);
+      product(a, b, got, {bias.data(), relu});
+      CHECK(same_bits(got, expected));
+    }
+  }
+}
+
 TEST_CASE("product_add_transposed_rhs equals Eigen's c += a * b.transpose() bit for bit", "[nn][gemm]") {
   Rng rng(12);
   for (const Shape& s : kShapes) {
@@ -81,6 +98,21 @@ TEST_CASE("product_transposed_lhs equals Eigen's a.transpose() * b bit for bit",
     MatrixXf expected(s.m, s.n), got = MatrixXf::Constant(s.m, s.n, 7.0F);
     expected.noalias() = a.transpose() * b;
     product_transposed_lhs(a, b, got, scratch);
+    CHECK(same_bits(got, expected));
+  }
+}
+
+TEST_CASE("product_transposed_lhs with a ReLU gate equals Eigen's product and select bit for bit", "[nn][gemm]") {
+  Rng rng(17);
+  for (const Shape& s : kShapes) {
+    CAPTURE(s.m, s.n, s.k);
+    const MatrixXf a = random_matrix(s.k, s.m, rng), b = random_matrix(s.k, s.n, rng);
+    const MatrixXf active = random_matrix(s.m, s.n, rng);  // negative, zero and positive entries
+    GemmScratch scratch(std::max(s.m, s.k), s.n);
+    MatrixXf expected(s.m, s.n), got(s.m, s.n);
+    expected.noalias() = a.transpose() * b;
+    expected = (active.array() > 0.0F).select(expected, 0.0F);
+    product_transposed_lhs(a, b, got, scratch, {active.data(), active.outerStride()});
     CHECK(same_bits(got, expected));
   }
 }

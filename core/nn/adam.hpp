@@ -17,7 +17,10 @@ struct AdamConfig {
 class Adam {
  public:
   Adam(AdamConfig config, Eigen::Index size);
-  void step(Eigen::Ref<Eigen::VectorXf> params, const Eigen::Ref<const Eigen::VectorXf>& grads);
+  // One step on grads · grad_scale (the clipping factor, applied here so the gradient is
+  // read once): moments, bias correction and parameters in one sweep of cache-sized blocks.
+  void step(Eigen::Ref<Eigen::VectorXf> params, const Eigen::Ref<const Eigen::VectorXf>& grads,
+            float grad_scale = 1.0F);
 
   // State, for checkpoints.
   Eigen::VectorXf& first_moment() { return m_; }
@@ -30,8 +33,13 @@ class Adam {
  private:
   AdamConfig config_;
   Eigen::VectorXf m_, v_;
+  Eigen::VectorXf scaled_;  // one block of the scaled gradient
   std::int64_t t_ = 0;
 };
+
+// The factor torch.nn.utils.clip_grad_norm_ scales gradients of global L2 norm `norm` by so
+// that it is at most max_norm: max_norm / (norm + 1e-6), or 1 when that is not below 1.
+float clip_scale(float norm, float max_norm);
 
 // Scales `grads` so their global L2 norm is at most max_norm; returns the norm before.
 float clip_grad_norm(Eigen::Ref<Eigen::VectorXf> grads, float max_norm);

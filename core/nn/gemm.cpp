@@ -17,6 +17,27 @@
 
 namespace otec {
 
+namespace {
+
+// The Eigen expressions the kernels reproduce, and what every other shape runs.
+void product_by_eigen(const ConstMatrixRefF& a, const ConstMatrixRefF& b, MatrixRefF c, const RowEpilogue& epilogue) {
+  c.noalias() = a * b;
+  if (epilogue.bias != nullptr) c.colwise() += Eigen::Map<const Eigen::VectorXf>(epilogue.bias, c.rows());
+  if (epilogue.relu) c = c.cwiseMax(0.0F);
+}
+
+void product_transposed_lhs_by_eigen(const ConstMatrixRefF& a, const ConstMatrixRefF& b, MatrixRefF c,
+                                     const ReluGate& gate) {
+  c.noalias() = a.transpose() * b;
+  if (gate.active != nullptr) {
+    const Eigen::Map<const Eigen::MatrixXf, 0, Eigen::OuterStride<>> active(gate.active, c.rows(), c.cols(),
+                                                                            Eigen::OuterStride<>(gate.stride));
+    c = (active.array() > 0.0F).select(c, 0.0F);
+  }
+}
+
+}  // namespace
+
 #if OTEC_GEMM_KERNELS
 namespace {
 
@@ -65,13 +86,30 @@ struct Operands {
   Index ldc;
 };
 
+// What a tile does with a block's sum: c = (accumulate ? c : 0) + sum, then — after the last
+// depth block of a product with an epilogue — + bias (per row) and max(0, ·), the floats the
+// separate passes c.colwise() += bias and c = c.cwiseMax(0) compute (Eigen's pmax(a, 0) is
+// _mm512_max_ps(0, a)).
+struct Store {
+  bool accumulate = false;
+  const float* bias = nullptr;
+  bool relu = false;
+};
+
+inline __m512 finish(const Store& s, __m512 before, __m512 sum, Index row) {
+  __m512 value = _mm512_add_ps(before, sum);
+  if (s.bias != nullptr) value = _mm512_add_ps(value, _mm512_loadu_ps(s.bias + row));
+  if (s.relu) value = _mm512_max_ps(_mm512_setzero_ps(), value);
+  return value;
+}
+
 // One P-packet × NR tile over depth [k0, k0 + depth). Sequential: acc = fma(a, b, acc) for
 // k in order. Paired (Eigen's one-packet panel): even steps of the 8-step peeled part into
 // acc, odd steps into a second accumulator, the two added, then the remaining steps into acc.
 // Either way the block's sum is then added to c (or to zero, for the first block of c = a·b),
 // as Eigen adds alpha·acc with alpha = 1.
 template <int P, int NR, bool Paired>
-inline void tile(const Operands& o, Index i, Index j, Index k0, Index depth, bool accumulate) {
+inline void tile(const Operands& o, Index i, Index j, Index k0, Index depth, const Store& store) {
   __m512 acc[P][NR];
   for (int p = 0; p < P; ++p)
     for (int q = 0; q < NR; ++q) acc[p][q] = _mm512_setzero_ps();
@@ -101,18 +139,18 @@ inline void tile(const Operands& o, Index i, Index j, Index k0, Index depth, boo
   for (int q = 0; q < NR; ++q) {
     float* c = o.c + i + (j + q) * o.ldc;
     for (int p = 0; p < P; ++p) {
-      const __m512 before = accumulate ? _mm512_loadu_ps(c + kPacket * p) : _mm512_setzero_ps();
-      _mm512_storeu_ps(c + kPacket * p, _mm512_add_ps(before, acc[p][q]));
+      const __m512 before = store.accumulate ? _mm512_loadu_ps(c + kPacket * p) : _mm512_setzero_ps();
+      _mm512_storeu_ps(c + kPacket * p, finish(store, before, acc[p][q], i + kPacket * p));
     }
   }
 }
 
 // Rows [i, i + P packets) × columns [col_begin, col_end) (a multiple of 4).
 template <int P, bool Paired>
-void panel(const Operands& o, Index i, Index col_begin, Index col_end, Index k0, Index depth, bool accumulate) {
+void panel(const Operands& o, Index i, Index col_begin, Index col_end, Index k0, Index depth, const Store& store) {
   Index j = col_begin;
-  for (; j + 8 <= col_end; j += 8) tile<P, 8, Paired>(o, i, j, k0, depth, accumulate);
-  for (; j < col_end; j += 4) tile<P, 4, Paired>(o, i, j, k0, depth, accumulate);
+  for (; j + 8 <= col_end; j += 8) tile<P, 8, Paired>(o, i, j, k0, depth, store);
+  for (; j < col_end; j += 4) tile<P, 4, Paired>(o, i, j, k0, depth, store);
 }
 
 // Rows [row_begin, row_end) (whole packets) × columns [col_begin, col_end), in panels of 3
@@ -120,25 +158,42 @@ void panel(const Operands& o, Index i, Index col_begin, Index col_end, Index k0,
 // pipes busy.
 template <bool Paired>
 void tiles(const Operands& o, Index row_begin, Index row_end, Index col_begin, Index col_end, Index k0, Index depth,
-           bool accumulate) {
+           const Store& store) {
   Index i = row_begin;
   for (; i + 3 * kPacket <= row_end && row_end - i != 4 * kPacket; i += 3 * kPacket)
-    panel<3, Paired>(o, i, col_begin, col_end, k0, depth, accumulate);
-  for (; i + 2 * kPacket <= row_end; i += 2 * kPacket)
-    panel<2, Paired>(o, i, col_begin, col_end, k0, depth, accumulate);
-  for (; i < row_end; i += kPacket) panel<1, Paired>(o, i, col_begin, col_end, k0, depth, accumulate);
+    panel<3, Paired>(o, i, col_begin, col_end, k0, depth, store);
+  for (; i + 2 * kPacket <= row_end; i += 2 * kPacket) panel<2, Paired>(o, i, col_begin, col_end, k0, depth, store);
+  for (; i < row_end; i += kPacket) panel<1, Paired>(o, i, col_begin, col_end, k0, depth, store);
+}
+
+// The transposed product's panels: its rows are a minibatch (64), so 4 packets × 6 columns
+// (24 accumulators, 4 loads and 6 broadcasts per 24 FMAs), narrower at the region's end.
+template <bool Paired>
+void tall_tiles(const Operands& o, Index row_begin, Index row_end, Index col_begin, Index col_end, Index k0,
+                Index depth, const Store& store) {
+  Index i = row_begin;
+  for (; i + 4 * kPacket <= row_end; i += 4 * kPacket) {
+    Index j = col_begin;
+    for (; j + 6 <= col_end; j += 6) tile<4, 6, Paired>(o, i, j, k0, depth, store);
+    for (; j + 4 <= col_end; j += 4) tile<4, 4, Paired>(o, i, j, k0, depth, store);
+    for (; j < col_end; j += 2) tile<4, 2, Paired>(o, i, j, k0, depth, store);
+  }
+  if (i < row_end) tiles<Paired>(o, i, row_end, col_begin, col_end, k0, depth, store);
 }
 
 // o.c (m×n) (+)= A·B with Eigen's order for a product whose result rows are these rows.
-void multiply(const Operands& o, Index m, Index n, Index k, const EigenBlocking& blocking, bool accumulate) {
+// The epilogue applies once, after the last depth block.
+void multiply(const Operands& o, Index m, Index n, Index k, const EigenBlocking& blocking, bool accumulate,
+              const RowEpilogue& epilogue = {}) {
   for (Index i2 = 0; i2 < m; i2 += blocking.row_chunk) {
     const Index rows = std::min(blocking.row_chunk, m - i2);
     const Index paired = i2 + sequential_rows(rows);
     for (Index k2 = 0; k2 < k; k2 += blocking.depth_block) {
       const Index depth = std::min(blocking.depth_block, k - k2);
-      const bool add = accumulate || k2 > 0;
-      tiles<false>(o, i2, paired, 0, n, k2, depth, add);
-      tiles<true>(o, paired, i2 + rows, 0, n, k2, depth, add);
+      Store store{accumulate || k2 > 0};
+      if (k2 + depth == k) store = {store.accumulate, epilogue.bias, epilogue.relu};
+      tiles<false>(o, i2, paired, 0, n, k2, depth, store);
+      tiles<true>(o, paired, i2 + rows, 0, n, k2, depth, store);
     }
   }
 }
@@ -149,7 +204,8 @@ void multiply(const Operands& o, Index m, Index n, Index k, const EigenBlocking&
 // chunk in row panels of 8 packets; here each column of a panel of up to 16 packets is one
 // contiguous read, so the matrix streams through in memory order.
 template <int P>
-inline void gemv_panel(const float* a, Index lda, Index k, const float* b, Index chunk, float* c) {
+inline void gemv_panel(const float* a, Index lda, Index k, const float* b, Index chunk, float* c, Index row,
+                       const RowEpilogue& epilogue) {
   for (Index j2 = 0; j2 < k; j2 += chunk) {
     __m512 acc[P];
     for (int p = 0; p < P; ++p) acc[p] = _mm512_setzero_ps();
@@ -158,23 +214,27 @@ inline void gemv_panel(const float* a, Index lda, Index k, const float* b, Index
       for (int p = 0; p < P; ++p)
         acc[p] = _mm512_fmadd_ps(_mm512_loadu_ps(a + j * lda + kPacket * p), broadcast, acc[p]);
     }
+    Store store{j2 > 0};
+    if (j2 + chunk >= k) store = {store.accumulate, epilogue.bias, epilogue.relu};
     for (int p = 0; p < P; ++p) {
-      const __m512 before = j2 > 0 ? _mm512_loadu_ps(c + kPacket * p) : _mm512_setzero_ps();
-      _mm512_storeu_ps(c + kPacket * p, _mm512_add_ps(before, acc[p]));
+      const __m512 before = store.accumulate ? _mm512_loadu_ps(c + kPacket * p) : _mm512_setzero_ps();
+      _mm512_storeu_ps(c + kPacket * p, finish(store, before, acc[p], row + kPacket * p));
     }
   }
 }
 
-void gemv(const float* a, Index lda, Index m, Index k, const float* b, float* c) {
+void gemv(const float* a, Index lda, Index m, Index k, const float* b, float* c, const RowEpilogue& epilogue) {
   const Index chunk = k < 128 ? k : (lda * static_cast<Index>(sizeof(float)) < 32000 ? 16 : 4);
   Index i = 0;
-  for (; i + 16 * kPacket <= m; i += 16 * kPacket) gemv_panel<16>(a + i, lda, k, b, chunk, c + i);
-  for (; i + 4 * kPacket <= m; i += 4 * kPacket) gemv_panel<4>(a + i, lda, k, b, chunk, c + i);
-  for (; i < m; i += kPacket) gemv_panel<1>(a + i, lda, k, b, chunk, c + i);
+  for (; i + 16 * kPacket <= m; i += 16 * kPacket) gemv_panel<16>(a + i, lda, k, b, chunk, c + i, i, epilogue);
+  for (; i + 4 * kPacket <= m; i += 4 * kPacket) gemv_panel<4>(a + i, lda, k, b, chunk, c + i, i, epilogue);
+  for (; i < m; i += kPacket) gemv_panel<1>(a + i, lda, k, b, chunk, c + i, i, epilogue);
 }
 
-// Columns j of block 16×16 (s, column stride lds) become rows of d (column stride ldd).
-inline void transpose16(const float* s, Index lds, float* d, Index ldd) {
+// Columns j of block 16×16 (s, column stride lds) become rows of d (column stride ldd); with
+// a gate (laid out as d), entries whose gate is not positive become +0, as Eigen's
+// (gate > 0).select(d, 0) makes them.
+inline void transpose16(const float* s, Index lds, float* d, Index ldd, const float* gate) {
   __m512 r[16], t[16];
   for (int i = 0; i < 16; ++i) r[i] = _mm512_loadu_ps(s + i * lds);
   for (int i = 0; i < 16; i += 2) {
@@ -199,16 +259,27 @@ inline void transpose16(const float* s, Index lds, float* d, Index ldd) {
     r[4 + i] = _mm512_shuffle_f32x4(t[4 + i], t[12 + i], 0x88);
     r[12 + i] = _mm512_shuffle_f32x4(t[4 + i], t[12 + i], 0xDD);
   }
-  for (int i = 0; i < 16; ++i) _mm512_storeu_ps(d + i * ldd, r[i]);
+  for (int i = 0; i < 16; ++i) {
+    if (gate != nullptr) {
+      const __mmask16 open = _mm512_cmp_ps_mask(_mm512_loadu_ps(gate + i * ldd), _mm512_setzero_ps(), _CMP_GT_OQ);
+      r[i] = _mm512_maskz_mov_ps(open, r[i]);
+    }
+    _mm512_storeu_ps(d + i * ldd, r[i]);
+  }
 }
 
-// d (cols × rows, column stride ldd) = sᵀ for s (rows × cols, column stride lds).
-void transpose(const float* s, Index rows, Index cols, Index lds, float* d, Index ldd) {
+// d (cols × rows, column stride ldd) = sᵀ for s (rows × cols, column stride lds), gated when
+// `gate` (laid out as d) is given.
+void transpose(const float* s, Index rows, Index cols, Index lds, float* d, Index ldd, const float* gate = nullptr) {
   const Index rows16 = rows / 16 * 16, cols16 = cols / 16 * 16;
   for (Index j = 0; j < cols16; j += 16)
-    for (Index i = 0; i < rows16; i += 16) transpose16(s + i + j * lds, lds, d + j + i * ldd, ldd);
+    for (Index i = 0; i < rows16; i += 16)
+      transpose16(s + i + j * lds, lds, d + j + i * ldd, ldd, gate == nullptr ? nullptr : gate + j + i * ldd);
   for (Index j = 0; j < cols; ++j) {
-    for (Index i = j < cols16 ? rows16 : 0; i < rows; ++i) d[j + i * ldd] = s[i + j * lds];
+    for (Index i = j < cols16 ? rows16 : 0; i < rows; ++i) {
+      const float value = s[i + j * lds];
+      d[j + i * ldd] = gate == nullptr || gate[j + i * ldd] > 0.0F ? value : 0.0F;
+    }
   }
 }
 
@@ -216,21 +287,21 @@ void transpose(const float* s, Index rows, Index cols, Index lds, float* d, Inde
 
 bool gemm_kernels_available() { return true; }
 
-void product(const ConstMatrixRefF& a, const ConstMatrixRefF& b, MatrixRefF c) {
+void product(const ConstMatrixRefF& a, const ConstMatrixRefF& b, MatrixRefF c, const RowEpilogue& epilogue) {
   const Index m = a.rows(), k = a.cols();
   // Eigen multiplies by one column with its GEMV once the sizes pass its coefficient-wise
   // threshold; the rows must be whole packets (Eigen's remainder rows take another path).
   if (b.cols() == 1 && m > 1 && k > 0 && m + k + 1 >= 20 && m % kPacket == 0) {
-    gemv(a.data(), a.outerStride(), m, k, b.data(), c.data());
+    gemv(a.data(), a.outerStride(), m, k, b.data(), c.data(), epilogue);
     return;
   }
   const auto blocking = eigen_blocking(a.rows(), b.cols(), a.cols());
   if (!blocking) {
-    c.noalias() = a * b;
+    product_by_eigen(a, b, c, epilogue);
     return;
   }
   const Operands o{a.data(), a.outerStride(), b.data(), 1, b.outerStride(), c.data(), c.outerStride()};
-  multiply(o, a.rows(), b.cols(), a.cols(), *blocking, false);
+  multiply(o, a.rows(), b.cols(), a.cols(), *blocking, false, epilogue);
 }
 
 void product_add_transposed_rhs(const ConstMatrixRefF& a, const ConstMatrixRefF& b, MatrixRefF c) {
@@ -243,13 +314,14 @@ void product_add_transposed_rhs(const ConstMatrixRefF& a, const ConstMatrixRefF&
   multiply(o, a.rows(), b.rows(), a.cols(), *blocking, true);
 }
 
-void product_transposed_lhs(const ConstMatrixRefF& a, const ConstMatrixRefF& b, MatrixRefF c, GemmScratch& scratch) {
+void product_transposed_lhs(const ConstMatrixRefF& a, const ConstMatrixRefF& b, MatrixRefF c, GemmScratch& scratch,
+                            const ReluGate& gate) {
   const Index m = a.cols(), n = b.cols(), k = a.rows();
   const auto blocking = eigen_blocking(m, n, k);
   const auto room = static_cast<std::size_t>(n * std::max(k, m));
   if (!blocking || n % kPacket != 0 || scratch.rhs_transposed.size() < room ||
-      scratch.product_transposed.size() < room) {
-    c.noalias() = a.transpose() * b;
+      scratch.product_transposed.size() < room || (gate.active != nullptr && gate.stride != c.outerStride())) {
+    product_transposed_lhs_by_eigen(a, b, c, gate);
     return;
   }
   // cᵀ (n × m) = bᵀ·a: packets run along the n columns of b, a(k, i) is broadcast, and
@@ -263,25 +335,28 @@ void product_transposed_lhs(const ConstMatrixRefF& a, const ConstMatrixRefF& b, 
     const Index paired = i2 + sequential_rows(rows);
     for (Index k2 = 0; k2 < k; k2 += blocking->depth_block) {
       const Index depth = std::min(blocking->depth_block, k - k2);
-      tiles<false>(o, 0, n, i2, paired, k2, depth, k2 > 0);
-      tiles<true>(o, 0, n, paired, i2 + rows, k2, depth, k2 > 0);
+      tall_tiles<false>(o, 0, n, i2, paired, k2, depth, Store{k2 > 0});
+      tall_tiles<true>(o, 0, n, paired, i2 + rows, k2, depth, Store{k2 > 0});
     }
   }
-  transpose(ct, n, m, n, c.data(), c.outerStride());
+  transpose(ct, n, m, n, c.data(), c.outerStride(), gate.active);
 }
 
 #else  // no AVX-512: Eigen's own products
 
 bool gemm_kernels_available() { return false; }
 
-void product(const ConstMatrixRefF& a, const ConstMatrixRefF& b, MatrixRefF c) { c.noalias() = a * b; }
+void product(const ConstMatrixRefF& a, const ConstMatrixRefF& b, MatrixRefF c, const RowEpilogue& epilogue) {
+  product_by_eigen(a, b, c, epilogue);
+}
 
 void product_add_transposed_rhs(const ConstMatrixRefF& a, const ConstMatrixRefF& b, MatrixRefF c) {
   c.noalias() += a * b.transpose();
 }
 
-void product_transposed_lhs(const ConstMatrixRefF& a, const ConstMatrixRefF& b, MatrixRefF c, GemmScratch&) {
-  c.noalias() = a.transpose() * b;
+void product_transposed_lhs(const ConstMatrixRefF& a, const ConstMatrixRefF& b, MatrixRefF c, GemmScratch&,
+                            const ReluGate& gate) {
+  product_transposed_lhs_by_eigen(a, b, c, gate);
 }
 
 #endif

@@ -22,8 +22,22 @@ struct GemmScratch {
   std::vector<float> rhs_transposed, product_transposed;
 };
 
-// c = a·b, as c.noalias() = a * b.
-void product(const ConstMatrixRefF& a, const ConstMatrixRefF& b, MatrixRefF c);
+// What product() does to each result after the sum, in the kernel's last write instead of
+// extra passes: adds bias[row] (c.colwise() += bias), then clamps at zero (c = c.cwiseMax(0)).
+struct RowEpilogue {
+  const float* bias = nullptr;
+  bool relu = false;
+};
+
+// Where product_transposed_lhs keeps its result: only where `active` (laid out as c, column
+// stride `stride`) is positive — the ReLU derivative, (active > 0).select(c, 0).
+struct ReluGate {
+  const float* active = nullptr;
+  Eigen::Index stride = 0;
+};
+
+// c = a·b, as c.noalias() = a * b, then the epilogue.
+void product(const ConstMatrixRefF& a, const ConstMatrixRefF& b, MatrixRefF c, const RowEpilogue& epilogue = {});
 
 // c += a·bᵀ, as c.noalias() += a * b.transpose().
 void product_add_transposed_rhs(const ConstMatrixRefF& a, const ConstMatrixRefF& b, MatrixRefF c);
@@ -31,7 +45,8 @@ void product_add_transposed_rhs(const ConstMatrixRefF& a, const ConstMatrixRefF&
 // c = aᵀ·b, as c.noalias() = a.transpose() * b. Computed as (bᵀ·a)ᵀ, so that the kernel
 // again reads a (a weight matrix) in place and only the smaller b and c are transposed;
 // `scratch` needs b.rows() × b.cols() floats.
-void product_transposed_lhs(const ConstMatrixRefF& a, const ConstMatrixRefF& b, MatrixRefF c, GemmScratch& scratch);
+void product_transposed_lhs(const ConstMatrixRefF& a, const ConstMatrixRefF& b, MatrixRefF c, GemmScratch& scratch,
+                            const ReluGate& gate = {});
 
 // Whether this build has the kernels (AVX-512); without them every call is Eigen's.
 bool gemm_kernels_available();

@@ -56,30 +56,41 @@ using ConstVectorMap = Eigen::Map<const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>
 template <typename Scalar>
 using VectorMap = Eigen::Map<Eigen::Matrix<Scalar, Eigen::Dynamic, 1>>;
 
-// The minibatch products: float through the kernels of core/nn/gemm (bit-identical to Eigen,
-// faster), double — the finite-difference checks' precision — through Eigen itself.
-template <typename A, typename B, typename C>
-void multiply(const A& a, const B& b, C& c) {
-  if constexpr (std::is_same_v<typename A::Scalar, float>) {
-    product(a, b, c);
+// The minibatch products: float through the kernels of core/nn/gemm (bit-identical to the
+// Eigen passes, faster), double — the finite-difference checks' precision — through Eigen.
+
+// z = w·x + bias, clamped at zero when `relu`.
+template <typename W, typename X, typename Z, typename Scalar>
+void affine(const W& w, const X& x, const Scalar* bias, bool relu, Z& z) {
+  if constexpr (std::is_same_v<Scalar, float>) {
+    product(w, x, z, {bias, relu});
   } else {
-    c.noalias() = a * b;
+    z.noalias() = w * x;
+    z.colwise() += ConstVectorMap<Scalar>(bias, z.rows());
+    if (relu) z = z.cwiseMax(Scalar(0));
   }
 }
-template <typename A, typename B, typename C>
-void multiply_add_transposed_rhs(const A& a, const B& b, C& c) {
-  if constexpr (std::is_same_v<typename A::Scalar, float>) {
-    product_add_transposed_rhs(a, b, c);
+
+// gw += delta·belowᵀ
+template <typename D, typename B, typename G>
+void add_weight_gradient(const D& delta, const B& below, G& gw) {
+  if constexpr (std::is_same_v<typename D::Scalar, float>) {
+    product_add_transposed_rhs(delta, below, gw);
   } else {
-    c.noalias() += a * b.transpose();
+    gw.noalias() += delta * below.transpose();
   }
 }
-template <typename A, typename B, typename C>
-void multiply_transposed_lhs(const A& a, const B& b, C& c, GemmScratch& scratch) {
-  if constexpr (std::is_same_v<typename A::Scalar, float>) {
-    product_transposed_lhs(a, b, c, scratch);
+
+// previous = wᵀ·delta, zeroed where `active` (the ReLU's output) is not positive when given.
+template <typename W, typename D, typename P, typename A>
+void input_gradient(const W& w, const D& delta, P& previous, GemmScratch& scratch, const A* active) {
+  using Scalar = typename W::Scalar;
+  if constexpr (std::is_same_v<Scalar, float>) {
+    product_transposed_lhs(w, delta, previous, scratch,
+                           active == nullptr ? ReluGate{} : ReluGate{active->data(), active->outerStride()});
   } else {
-    c.noalias() = a.transpose() * b;
+    previous.noalias() = w.transpose() * delta;
+    if (active != nullptr) previous = (active->array() > Scalar(0)).select(previous, Scalar(0));
   }
 }
 
@@ -94,21 +105,16 @@ auto Mlp<Scalar>::forward(const Scalar* params, const ConstMatrixRef& input, Mlp
   for (std::size_t l = 0; l < layers.size(); ++l) {
     const DenseLayer& layer = layers[l];
     const ConstMap<Scalar> w(params + layer.weight_offset, layer.out, layer.in);
-    const ConstVectorMap<Scalar> b(params + layer.bias_offset, layer.out);
+    const Scalar* b = params + layer.bias_offset;
     auto z = ws.activations[l].leftCols(batch);
+    const bool hidden = l + 1 < layers.size();
+    const bool relu = hidden && shape_.activation() == Activation::relu;
     if (l == 0) {
-      multiply(w, input, z);
+      affine(w, input, b, relu, z);
     } else {
-      multiply(w, ws.activations[l - 1].leftCols(batch), z);
+      affine(w, ws.activations[l - 1].leftCols(batch), b, relu, z);
     }
-    z.colwise() += b;
-    if (l + 1 < layers.size()) {
-      if (shape_.activation() == Activation::relu) {
-        z = z.cwiseMax(Scalar(0));
-      } else {
-        z = z.array().tanh();
-      }
-    }
+    if (hidden && !relu) z = z.array().tanh();
   }
   return ws.activations.back().leftCols(batch);
 }
@@ -136,17 +142,17 @@ void Mlp<Scalar>::backpropagate(const Scalar* params, const ConstMatrixRef& inpu
       gw.noalias() += delta.cwiseAbs() * below().cwiseAbs().transpose();
       gb += delta.cwiseAbs().rowwise().sum();
     } else {
-      multiply_add_transposed_rhs(delta, below(), gw);
+      add_weight_gradient(delta, below(), gw);
       gb += delta.rowwise().sum();
     }
     if (l == 0) break;
     const ConstMap<Scalar> w(params + layer.weight_offset, layer.out, layer.in);
     auto previous = ws.deltas[l - 1].leftCols(batch);
-    multiply_transposed_lhs(w, delta, previous, ws.gemm_scratch);
     const auto a = ws.activations[l - 1].leftCols(batch);
     if (shape_.activation() == Activation::relu) {
-      previous = (a.array() > Scalar(0)).select(previous, Scalar(0));
+      input_gradient(w, delta, previous, ws.gemm_scratch, &a);
     } else {
+      input_gradient(w, delta, previous, ws.gemm_scratch, static_cast<const decltype(a)*>(nullptr));
       previous.array() *= Scalar(1) - a.array().square();
     }
   }

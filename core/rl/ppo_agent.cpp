@@ -106,13 +106,13 @@ UpdateStats PpoAgent::update(Regularizer* regularizer) {
       stats.last = loss_.evaluate(params_.data(), minibatch, coefficients, grads_.data());
       if (observes_steps) task_grads_ = grads_;
       if (regularizer != nullptr) regularizer->add_gradient(params_, grads_);
-      stats.grad_norm = clip_grad_norm(grads_, max_norm);
+      stats.grad_norm = grads_.norm();
       // A NaN anywhere in the gradient makes the norm NaN; one check covers loss, penalty and grads.
       if (!std::isfinite(stats.last.total) || !std::isfinite(stats.grad_norm)) {
         throw NumericalError(std::string("non-finite ") + (std::isfinite(stats.last.total) ? "gradient" : "loss") +
                              " in the PPO update");
       }
-      adam_.step(params_, grads_);
+      adam_.step(params_, grads_, clip_scale(stats.grad_norm, max_norm));  // clip_grad_norm_ then Adam
       if (observes_steps) regularizer->after_step(task_grads_, params_);
       ++stats.minibatches;
     }
