@@ -1,6 +1,7 @@
 // The Gaussian policy's derivatives and the whole PPO minibatch loss against finite
 // differences, in double, with samples on both sides of the clip.
 #include <catch2/catch.hpp>
+#include <cstring>
 
 #include "core/rl/gaussian.hpp"
 #include "core/rl/ppo_loss.hpp"
@@ -117,4 +118,35 @@ TEST_CASE("clipped samples carry no policy gradient, and the value loss is MSE w
   CHECK(terms.value_loss == Approx((v - 3.0) * (v - 3.0)));
   // The value head's bias gradient is d(V − R)²/dV = 2(V − R).
   CHECK(g[f.params.size() - 1] == Approx(2.0 * (v - 3.0)));
+}
+
+TEST_CASE("writing the float gradient over stale values gives the floats of adding it to zeros", "[rl][gemm]") {
+  // The paper's network (2 × 256, batch 64), so the products run through core/nn/gemm.
+  const NetworkConfig config;
+  const ActorCritic<float> net(4, config);
+  Rng rng(8);
+  Eigen::VectorXf params(net.parameter_count());
+  net.initialize(params.data(), 0.0, rng);
+  const Eigen::Index batch = 64;
+  Eigen::MatrixXf obs(4, batch), actions(3, batch);
+  Eigen::VectorXf old_lp(batch), adv(batch), ret(batch);
+  for (Eigen::Index i = 0; i < obs.size(); ++i) obs.data()[i] = static_cast<float>(rng.normal());
+  for (Eigen::Index i = 0; i < actions.size(); ++i) actions.data()[i] = static_cast<float>(rng.normal());
+  for (Eigen::Index i = 0; i < batch; ++i) {
+    old_lp[i] = static_cast<float>(rng.normal() - 3.0);
+    adv[i] = static_cast<float>(rng.normal());
+    ret[i] = static_cast<float>(rng.normal());
+  }
+  const PpoMinibatch<float> minibatch{obs, actions, old_lp, adv, ret};
+  for (const bool value : {true, false}) {
+    CAPTURE(value);
+    PpoCoefficients c;
+    c.value = value;
+    PpoLoss<float> loss(net, batch);
+    Eigen::VectorXf added = Eigen::VectorXf::Zero(params.size());
+    Eigen::VectorXf written = Eigen::VectorXf::Constant(params.size(), 123.0F);
+    loss.evaluate(params.data(), minibatch, c, added.data());
+    loss.evaluate(params.data(), minibatch, c, written.data(), GradientWrite::overwrite);
+    CHECK(std::memcmp(added.data(), written.data(), sizeof(float) * static_cast<std::size_t>(added.size())) == 0);
+  }
 }

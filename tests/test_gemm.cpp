@@ -89,6 +89,18 @@ TEST_CASE("product_add_transposed_rhs equals Eigen's c += a * b.transpose() bit 
   }
 }
 
+TEST_CASE("product_transposed_rhs equals Eigen's zeroing and c += a * b.transpose() bit for bit", "[nn][gemm]") {
+  Rng rng(18);
+  for (const Shape& s : kShapes) {
+    CAPTURE(s.m, s.n, s.k);
+    const MatrixXf a = random_matrix(s.m, s.k, rng), b = random_matrix(s.n, s.k, rng);
+    MatrixXf expected = MatrixXf::Zero(s.m, s.n), got = MatrixXf::Constant(s.m, s.n, 7.0F);  // never read
+    expected.noalias() += a * b.transpose();
+    product_transposed_rhs(a, b, got);
+    CHECK(same_bits(got, expected));
+  }
+}
+
 TEST_CASE("product_transposed_lhs equals Eigen's a.transpose() * b bit for bit", "[nn][gemm]") {
   Rng rng(13);
   for (const Shape& s : kShapes) {

@@ -282,13 +282,18 @@ void write_checkpoint(const std::filesystem::path& path, const Checkpoint& c) {
 }
 
 std::filesystem::path CheckpointWriter::write(const Checkpoint& c) {
-  const std::lock_guard<std::mutex> lock(mutex_);
   const auto dir = directory_ / run_directory_name({c.method, c.lambda, c.seed});
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw RunError("cannot create " + dir.string() + ": " + ec.message());
   auto path = dir / checkpoint_file_name(c.trained_through, c.cycle);
-  write_checkpoint(path, c);
+  std::string bytes;
+  {
+    // Only the netCDF calls are serialized; the write and its fsync run beside other runs.
+    const std::lock_guard<std::mutex> lock(mutex_);
+    bytes = netcdf_bytes(path.string(), c);
+  }
+  write_file_atomically(path, bytes);
   return path;
 }
 

@@ -314,6 +314,17 @@ void product_add_transposed_rhs(const ConstMatrixRefF& a, const ConstMatrixRefF&
   multiply(o, a.rows(), b.rows(), a.cols(), *blocking, true);
 }
 
+void product_transposed_rhs(const ConstMatrixRefF& a, const ConstMatrixRefF& b, MatrixRefF c) {
+  const auto blocking = eigen_blocking(a.rows(), b.rows(), a.cols());
+  if (!blocking) {
+    c.setZero();
+    c.noalias() += a * b.transpose();
+    return;
+  }
+  const Operands o{a.data(), a.outerStride(), b.data(), b.outerStride(), 1, c.data(), c.outerStride()};
+  multiply(o, a.rows(), b.rows(), a.cols(), *blocking, false);
+}
+
 void product_transposed_lhs(const ConstMatrixRefF& a, const ConstMatrixRefF& b, MatrixRefF c, GemmScratch& scratch,
                             const ReluGate& gate) {
   const Index m = a.cols(), n = b.cols(), k = a.rows();
@@ -351,6 +362,11 @@ void product(const ConstMatrixRefF& a, const ConstMatrixRefF& b, MatrixRefF c, c
 }
 
 void product_add_transposed_rhs(const ConstMatrixRefF& a, const ConstMatrixRefF& b, MatrixRefF c) {
+  c.noalias() += a * b.transpose();
+}
+
+void product_transposed_rhs(const ConstMatrixRefF& a, const ConstMatrixRefF& b, MatrixRefF c) {
+  c.setZero();
   c.noalias() += a * b.transpose();
 }
 

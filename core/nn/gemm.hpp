@@ -42,6 +42,10 @@ void product(const ConstMatrixRefF& a, const ConstMatrixRefF& b, MatrixRefF c, c
 // c += a·bᵀ, as c.noalias() += a * b.transpose().
 void product_add_transposed_rhs(const ConstMatrixRefF& a, const ConstMatrixRefF& b, MatrixRefF c);
 
+// c = a·bᵀ with the floats of c.setZero(); c.noalias() += a * b.transpose() — without
+// reading c, so a gradient need not be zeroed before it is written.
+void product_transposed_rhs(const ConstMatrixRefF& a, const ConstMatrixRefF& b, MatrixRefF c);
+
 // c = aᵀ·b, as c.noalias() = a.transpose() * b. Computed as (bᵀ·a)ᵀ, so that the kernel
 // again reads a (a weight matrix) in place and only the smaller b and c are transposed;
 // `scratch` needs b.rows() × b.cols() floats.

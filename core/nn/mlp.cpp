@@ -71,12 +71,17 @@ void affine(const W& w, const X& x, const Scalar* bias, bool relu, Z& z) {
   }
 }
 
-// gw += delta·belowᵀ
+// gw += delta·belowᵀ, or gw = 0 + delta·belowᵀ when overwriting.
 template <typename D, typename B, typename G>
-void add_weight_gradient(const D& delta, const B& below, G& gw) {
+void weight_gradient(const D& delta, const B& below, G& gw, GradientWrite write) {
   if constexpr (std::is_same_v<typename D::Scalar, float>) {
-    product_add_transposed_rhs(delta, below, gw);
+    if (write == GradientWrite::overwrite) {
+      product_transposed_rhs(delta, below, gw);
+    } else {
+      product_add_transposed_rhs(delta, below, gw);
+    }
   } else {
+    if (write == GradientWrite::overwrite) gw.setZero();
     gw.noalias() += delta * below.transpose();
   }
 }
@@ -122,7 +127,7 @@ auto Mlp<Scalar>::forward(const Scalar* params, const ConstMatrixRef& input, Mlp
 template <typename Scalar>
 template <typename Mlp<Scalar>::PerSample What>
 void Mlp<Scalar>::backpropagate(const Scalar* params, const ConstMatrixRef& input, const ConstMatrixRef& d_output,
-                                MlpWorkspace<Scalar>& ws, Scalar* out) const {
+                                MlpWorkspace<Scalar>& ws, Scalar* out, GradientWrite write) const {
   const Eigen::Index batch = ws.batch;
   const auto& layers = shape_.layers();
   ws.deltas.back().leftCols(batch) = d_output;
@@ -142,7 +147,8 @@ void Mlp<Scalar>::backpropagate(const Scalar* params, const ConstMatrixRef& inpu
       gw.noalias() += delta.cwiseAbs() * below().cwiseAbs().transpose();
       gb += delta.cwiseAbs().rowwise().sum();
     } else {
-      add_weight_gradient(delta, below(), gw);
+      weight_gradient(delta, below(), gw, write);
+      if (write == GradientWrite::overwrite) gb.setZero();
       gb += delta.rowwise().sum();
     }
     if (l == 0) break;
@@ -160,8 +166,8 @@ void Mlp<Scalar>::backpropagate(const Scalar* params, const ConstMatrixRef& inpu
 
 template <typename Scalar>
 void Mlp<Scalar>::backward(const Scalar* params, const ConstMatrixRef& input, const ConstMatrixRef& d_output,
-                           MlpWorkspace<Scalar>& ws, Scalar* grads) const {
-  backpropagate<PerSample::summed>(params, input, d_output, ws, grads);
+                           MlpWorkspace<Scalar>& ws, Scalar* grads, GradientWrite write) const {
+  backpropagate<PerSample::summed>(params, input, d_output, ws, grads, write);
 }
 
 template <typename Scalar>

@@ -13,6 +13,10 @@
 namespace otec {
 
 enum class Activation { relu, tanh };
+
+// Whether backward adds its gradient to the vector given, or writes it there (the floats of
+// adding to zeros, without zeroing first).
+enum class GradientWrite { add, overwrite };
 Activation parse_activation(const std::string& name);
 
 struct DenseLayer {
@@ -62,9 +66,10 @@ class Mlp {
   auto forward(const Scalar* params, const ConstMatrixRef& input, MlpWorkspace<Scalar>& ws) const
       -> decltype(ws.activations.back().leftCols(0));
 
-  // Adds d(loss)/d(params) to `grads`, given d(loss)/d(output) for the last forward's batch.
+  // Adds d(loss)/d(params) to `grads` (or writes it, by `write`), given d(loss)/d(output) for
+  // the last forward's batch.
   void backward(const Scalar* params, const ConstMatrixRef& input, const ConstMatrixRef& d_output,
-                MlpWorkspace<Scalar>& ws, Scalar* grads) const;
+                MlpWorkspace<Scalar>& ws, Scalar* grads, GradientWrite write = GradientWrite::add) const;
 
   // Adds Σ over samples of the squared per-sample gradient (the diagonal empirical Fisher
   // of EWC) to `squared_grads`: for a dense layer (Δ∘Δ)(A∘A)ᵀ, one extra GEMM.
@@ -83,7 +88,7 @@ class Mlp {
   enum class PerSample { summed, squared, absolute };  // what backpropagate adds per parameter
   template <PerSample What>
   void backpropagate(const Scalar* params, const ConstMatrixRef& input, const ConstMatrixRef& d_output,
-                     MlpWorkspace<Scalar>& ws, Scalar* out) const;
+                     MlpWorkspace<Scalar>& ws, Scalar* out, GradientWrite write = GradientWrite::add) const;
   MlpShape shape_;
 };
 

@@ -102,8 +102,7 @@ UpdateStats PpoAgent::update(Regularizer* regularizer) {
       const auto b = static_cast<Eigen::Index>(size);
       const PpoMinibatch<float> minibatch{mb_obs_.leftCols(b), mb_actions_.leftCols(b), mb_log_probs_.head(b),
                                           mb_advantages_.head(b), mb_returns_.head(b)};
-      grads_.setZero();
-      stats.last = loss_.evaluate(params_.data(), minibatch, coefficients, grads_.data());
+      stats.last = loss_.evaluate(params_.data(), minibatch, coefficients, grads_.data(), GradientWrite::overwrite);
       if (observes_steps) task_grads_ = grads_;
       if (regularizer != nullptr) regularizer->add_gradient(params_, grads_);
       stats.grad_norm = grads_.norm();

@@ -17,7 +17,7 @@ PpoLoss<Scalar>::PpoLoss(const ActorCritic<Scalar>& network, Eigen::Index max_ba
 
 template <typename Scalar>
 PpoLossTerms PpoLoss<Scalar>::evaluate(const Scalar* params, const PpoMinibatch<Scalar>& batch,
-                                       const PpoCoefficients& c, Scalar* gradient) {
+                                       const PpoCoefficients& c, Scalar* gradient, GradientWrite write) {
   const Eigen::Index n = batch.observations.cols();
   const auto scale = Scalar(1) / static_cast<Scalar>(n);
   const Scalar* log_std = params + network_.log_std_offset();
@@ -67,13 +67,19 @@ PpoLossTerms PpoLoss<Scalar>::evaluate(const Scalar* params, const PpoMinibatch<
   terms.total = terms.policy_loss + c.ent_coef * terms.entropy_loss + c.vf_coef * terms.value_loss;
   terms.clip_fraction = static_cast<double>(clipped * scale);
   if (gradient != nullptr) {
-    network_.actor().backward(params, batch.observations, d_mean_.leftCols(n), actor_ws_, gradient);
+    const bool overwrite = write == GradientWrite::overwrite;
+    network_.actor().backward(params, batch.observations, d_mean_.leftCols(n), actor_ws_, gradient, write);
     for (int d = 0; d < kActionSize; ++d) {
-      gradient[network_.log_std_offset() + d] += d_log_std[d] - static_cast<Scalar>(c.ent_coef);
+      Scalar& g = gradient[network_.log_std_offset() + d];
+      if (overwrite) g = Scalar(0);
+      g += d_log_std[d] - static_cast<Scalar>(c.ent_coef);
     }
+    Scalar* critic_gradient = gradient + network_.critic_offset();
     if (c.value) {
       network_.critic().backward(params + network_.critic_offset(), batch.observations, d_value_.leftCols(n),
-                                 critic_ws_, gradient + network_.critic_offset());
+                                 critic_ws_, critic_gradient, write);
+    } else if (overwrite) {
+      std::fill_n(critic_gradient, network_.critic().shape().parameter_count(), Scalar(0));
     }
   }
   return terms;

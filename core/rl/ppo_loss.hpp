@@ -44,9 +44,10 @@ class PpoLoss {
 
   PpoLoss(const ActorCritic<Scalar>& network, Eigen::Index max_batch);
 
-  // Loss of the minibatch; adds its gradient to `gradient` (the full flat vector) if not null.
+  // Loss of the minibatch; adds its gradient to `gradient` (the full flat vector) if not null,
+  // or writes it there under GradientWrite::overwrite (no zeroing needed first).
   PpoLossTerms evaluate(const Scalar* params, const PpoMinibatch<Scalar>& batch, const PpoCoefficients& c,
-                        Scalar* gradient);
+                        Scalar* gradient, GradientWrite write = GradientWrite::add);
 
  private:
   const ActorCritic<Scalar>& network_;
