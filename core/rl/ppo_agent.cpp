@@ -141,8 +141,10 @@ template void PpoAgent::train_task(OtecEnv&, long, Regularizer*, const std::func
 template void PpoAgent::train_task(RegimeStream&, long, Regularizer*, const std::function<void(long)>&, bool);
 
 Eigen::MatrixXf PpoAgent::deterministic_actions(const Eigen::Ref<const Eigen::MatrixXf>& observations) const {
-  MlpWorkspace<float> ws(network_.actor().shape(), observations.cols());
-  return network_.actor().forward(params_.data(), observations, ws);
+  if (!evaluation_ws_ || evaluation_ws_->activations.front().cols() < observations.cols()) {
+    evaluation_ws_.emplace(network_.actor().shape(), observations.cols());
+  }
+  return network_.actor().forward(params_.data(), observations, *evaluation_ws_);
 }
 
 }  // namespace otec
