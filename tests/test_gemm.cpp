@@ -76,28 +76,21 @@ TEST_CASE("product with a bias and ReLU epilogue equals Eigen's three passes bit
   }
 }
 
-TEST_CASE("product_add_transposed_rhs equals Eigen's c += a * b.transpose() bit for bit", "[nn][gemm]") {
+TEST_CASE("product_add_transposed_rhs and product_transposed_rhs equal Eigen's c += a * b.transpose() bit for bit",
+          "[nn][gemm]") {
   Rng rng(12);
   for (const Shape& s : kShapes) {
     CAPTURE(s.m, s.n, s.k);
     const MatrixXf a = random_matrix(s.m, s.k, rng), b = random_matrix(s.n, s.k, rng);
-    MatrixXf expected = random_matrix(s.m, s.n, rng);  // accumulates onto what is there
-    MatrixXf got = expected;
-    expected.noalias() += a * b.transpose();
-    product_add_transposed_rhs(a, b, got);
-    CHECK(same_bits(got, expected));
-  }
-}
-
-TEST_CASE("product_transposed_rhs equals Eigen's zeroing and c += a * b.transpose() bit for bit", "[nn][gemm]") {
-  Rng rng(18);
-  for (const Shape& s : kShapes) {
-    CAPTURE(s.m, s.n, s.k);
-    const MatrixXf a = random_matrix(s.m, s.k, rng), b = random_matrix(s.n, s.k, rng);
-    MatrixXf expected = MatrixXf::Zero(s.m, s.n), got = MatrixXf::Constant(s.m, s.n, 7.0F);  // never read
-    expected.noalias() += a * b.transpose();
-    product_transposed_rhs(a, b, got);
-    CHECK(same_bits(got, expected));
+    const MatrixXf before = random_matrix(s.m, s.n, rng);
+    MatrixXf added = before, expected_added = before;  // accumulates onto what is there
+    expected_added.noalias() += a * b.transpose();
+    product_add_transposed_rhs(a, b, added);
+    CHECK(same_bits(added, expected_added));
+    MatrixXf expected_written = MatrixXf::Zero(s.m, s.n), written = before;  // `before` is never read
+    expected_written.noalias() += a * b.transpose();
+    product_transposed_rhs(a, b, written);
+    CHECK(same_bits(written, expected_written));
   }
 }
 

@@ -36,6 +36,12 @@ void product_transposed_lhs_by_eigen(const ConstMatrixRefF& a, const ConstMatrix
   }
 }
 
+// c = (accumulate ? c : 0) + a·bᵀ.
+void transposed_rhs_by_eigen(const ConstMatrixRefF& a, const ConstMatrixRefF& b, MatrixRefF& c, bool accumulate) {
+  if (!accumulate) c.setZero();
+  c.noalias() += a * b.transpose();
+}
+
 }  // namespace
 
 #if OTEC_GEMM_KERNELS
@@ -181,21 +187,40 @@ void tall_tiles(const Operands& o, Index row_begin, Index row_end, Index col_beg
   if (i < row_end) tiles<Paired>(o, i, row_end, col_begin, col_end, k0, depth, store);
 }
 
+// Eigen's row chunks of an m-row result and, within each, its depth blocks in order:
+// visit(first, paired, end, k0, depth) with rows [first, paired) summed as one chain and
+// [paired, end) with two accumulators.
+template <typename Visit>
+void for_each_eigen_block(Index m, Index k, const EigenBlocking& blocking, const Visit& visit) {
+  for (Index i2 = 0; i2 < m; i2 += blocking.row_chunk) {
+    const Index end = std::min(i2 + blocking.row_chunk, m);
+    const Index paired = i2 + sequential_rows(end - i2);
+    for (Index k2 = 0; k2 < k; k2 += blocking.depth_block)
+      visit(i2, paired, end, k2, std::min(blocking.depth_block, k - k2));
+  }
+}
+
 // o.c (m×n) (+)= A·B with Eigen's order for a product whose result rows are these rows.
 // The epilogue applies once, after the last depth block.
 void multiply(const Operands& o, Index m, Index n, Index k, const EigenBlocking& blocking, bool accumulate,
               const RowEpilogue& epilogue = {}) {
-  for (Index i2 = 0; i2 < m; i2 += blocking.row_chunk) {
-    const Index rows = std::min(blocking.row_chunk, m - i2);
-    const Index paired = i2 + sequential_rows(rows);
-    for (Index k2 = 0; k2 < k; k2 += blocking.depth_block) {
-      const Index depth = std::min(blocking.depth_block, k - k2);
-      Store store{accumulate || k2 > 0};
-      if (k2 + depth == k) store = {store.accumulate, epilogue.bias, epilogue.relu};
-      tiles<false>(o, i2, paired, 0, n, k2, depth, store);
-      tiles<true>(o, paired, i2 + rows, 0, n, k2, depth, store);
-    }
+  for_each_eigen_block(m, k, blocking, [&](Index first, Index paired, Index end, Index k0, Index depth) {
+    Store store{accumulate || k0 > 0};
+    if (k0 + depth == k) store = {store.accumulate, epilogue.bias, epilogue.relu};
+    tiles<false>(o, first, paired, 0, n, k0, depth, store);
+    tiles<true>(o, paired, end, 0, n, k0, depth, store);
+  });
+}
+
+// c (+)= a·bᵀ: A is a (packets along its rows), B(k, j) = b(j, k).
+void transposed_rhs(const ConstMatrixRefF& a, const ConstMatrixRefF& b, MatrixRefF& c, bool accumulate) {
+  const auto blocking = eigen_blocking(a.rows(), b.rows(), a.cols());
+  if (!blocking) {
+    transposed_rhs_by_eigen(a, b, c, accumulate);
+    return;
   }
+  const Operands o{a.data(), a.outerStride(), b.data(), b.outerStride(), 1, c.data(), c.outerStride()};
+  multiply(o, a.rows(), b.rows(), a.cols(), *blocking, accumulate);
 }
 
 // c = a·b for a single column b (m × k times k × 1), in the order of Eigen 3.4's column-major
@@ -305,24 +330,11 @@ void product(const ConstMatrixRefF& a, const ConstMatrixRefF& b, MatrixRefF c, c
 }
 
 void product_add_transposed_rhs(const ConstMatrixRefF& a, const ConstMatrixRefF& b, MatrixRefF c) {
-  const auto blocking = eigen_blocking(a.rows(), b.rows(), a.cols());
-  if (!blocking) {
-    c.noalias() += a * b.transpose();
-    return;
-  }
-  const Operands o{a.data(), a.outerStride(), b.data(), b.outerStride(), 1, c.data(), c.outerStride()};
-  multiply(o, a.rows(), b.rows(), a.cols(), *blocking, true);
+  transposed_rhs(a, b, c, true);
 }
 
 void product_transposed_rhs(const ConstMatrixRefF& a, const ConstMatrixRefF& b, MatrixRefF c) {
-  const auto blocking = eigen_blocking(a.rows(), b.rows(), a.cols());
-  if (!blocking) {
-    c.setZero();
-    c.noalias() += a * b.transpose();
-    return;
-  }
-  const Operands o{a.data(), a.outerStride(), b.data(), b.outerStride(), 1, c.data(), c.outerStride()};
-  multiply(o, a.rows(), b.rows(), a.cols(), *blocking, false);
+  transposed_rhs(a, b, c, false);
 }
 
 void product_transposed_lhs(const ConstMatrixRefF& a, const ConstMatrixRefF& b, MatrixRefF c, GemmScratch& scratch,
@@ -341,15 +353,10 @@ void product_transposed_lhs(const ConstMatrixRefF& a, const ConstMatrixRefF& b, 
   float* ct = scratch.product_transposed.data();
   transpose(b.data(), k, n, b.outerStride(), bt, n);
   const Operands o{bt, n, a.data(), 1, a.outerStride(), ct, n};
-  for (Index i2 = 0; i2 < m; i2 += blocking->row_chunk) {
-    const Index rows = std::min(blocking->row_chunk, m - i2);
-    const Index paired = i2 + sequential_rows(rows);
-    for (Index k2 = 0; k2 < k; k2 += blocking->depth_block) {
-      const Index depth = std::min(blocking->depth_block, k - k2);
-      tall_tiles<false>(o, 0, n, i2, paired, k2, depth, Store{k2 > 0});
-      tall_tiles<true>(o, 0, n, paired, i2 + rows, k2, depth, Store{k2 > 0});
-    }
-  }
+  for_each_eigen_block(m, k, *blocking, [&](Index first, Index paired, Index end, Index k0, Index depth) {
+    tall_tiles<false>(o, 0, n, first, paired, k0, depth, Store{k0 > 0});
+    tall_tiles<true>(o, 0, n, paired, end, k0, depth, Store{k0 > 0});
+  });
   transpose(ct, n, m, n, c.data(), c.outerStride(), gate.active);
 }
 
@@ -362,12 +369,11 @@ void product(const ConstMatrixRefF& a, const ConstMatrixRefF& b, MatrixRefF c, c
 }
 
 void product_add_transposed_rhs(const ConstMatrixRefF& a, const ConstMatrixRefF& b, MatrixRefF c) {
-  c.noalias() += a * b.transpose();
+  transposed_rhs_by_eigen(a, b, c, true);
 }
 
 void product_transposed_rhs(const ConstMatrixRefF& a, const ConstMatrixRefF& b, MatrixRefF c) {
-  c.setZero();
-  c.noalias() += a * b.transpose();
+  transposed_rhs_by_eigen(a, b, c, false);
 }
 
 void product_transposed_lhs(const ConstMatrixRefF& a, const ConstMatrixRefF& b, MatrixRefF c, GemmScratch&,
