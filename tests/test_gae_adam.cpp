@@ -1,5 +1,9 @@
-// GAE against a hand-worked example; Adam and gradient clipping against hand computation.
+// GAE against a hand-worked example; Adam and gradient clipping against hand computation;
+// Adam's fast step against its definition, bit for bit.
 #include <catch2/catch.hpp>
+#include <cmath>
+#include <cstring>
+#include <random>
 
 #include "core/nn/adam.hpp"
 #include "core/rl/rollout_buffer.hpp"
@@ -59,4 +63,61 @@ TEST_CASE("gradient clipping scales to the max norm as clip_grad_norm_ does", "[
   clip_grad_norm(g, 0.5f);
   CHECK(g[0] == 0.03f);
   CHECK(g[1] == 0.04f);
+}
+
+namespace {
+
+// The definition Adam::step must reproduce: clip the whole gradient in place, then PyTorch's
+// rule as whole-vector Eigen expressions (no blocks, no kernel).
+void reference_step(const AdamConfig& config, std::int64_t t, Eigen::Ref<Eigen::VectorXf> params, Eigen::VectorXf& m,
+                    Eigen::VectorXf& v, Eigen::VectorXf g, float grad_scale) {
+  if (grad_scale != 1.0F) g *= grad_scale;
+  const auto b1 = static_cast<float>(config.beta1), b2 = static_cast<float>(config.beta2);
+  const double bias1 = 1.0 - std::pow(config.beta1, static_cast<double>(t));
+  const double bias2 = 1.0 - std::pow(config.beta2, static_cast<double>(t));
+  const auto step_size = static_cast<float>(config.learning_rate / bias1);
+  const auto root_bias2 = static_cast<float>(std::sqrt(bias2));
+  m = b1 * m + (1.0F - b1) * g;
+  v = b2 * v + (1.0F - b2) * g.cwiseAbs2();
+  params.array() -= step_size * m.array() / (v.array().sqrt() / root_bias2 + static_cast<float>(config.eps));
+}
+
+bool same_bits(const Eigen::Ref<const Eigen::VectorXf>& a, const Eigen::Ref<const Eigen::VectorXf>& b) {
+  return a.size() == b.size() &&
+         std::memcmp(a.data(), b.data(), sizeof(float) * static_cast<std::size_t>(a.size())) == 0;
+}
+
+}  // namespace
+
+TEST_CASE("Adam's step has the floats of clipping in place and the whole-vector expressions, bit for bit",
+          "[nn][adam]") {
+  const AdamConfig config{3e-4, 0.9, 0.999, 1e-5};
+  // Sizes: one packet, a packet and a float, across a block with a tail, the paper's
+  // networks (135,427 parameters); storage aligned, and parameters one float off alignment
+  // (Eigen's loops then take a scalar head, so the fast path must step aside).
+  const Eigen::Index size = GENERATE(Eigen::Index{16}, Eigen::Index{17}, Eigen::Index{4096 + 37}, Eigen::Index{135427});
+  const int offset = GENERATE(0, 1);
+  const float grad_scale = GENERATE(1.0F, 0.37F);
+  CAPTURE(size, offset, grad_scale);
+  std::mt19937 rng(7);
+  std::normal_distribution<float> normal(0.0F, 1.0F);
+  Eigen::VectorXf storage(size + 1), expected_m = Eigen::VectorXf::Zero(size), expected_v = expected_m;
+  for (auto& x : storage) x = normal(rng);
+  Eigen::Map<Eigen::VectorXf> params(storage.data() + offset, size);
+  Eigen::VectorXf expected = params;
+  Adam adam(config, size);
+  for (std::int64_t t = 1; t <= 3; ++t) {
+    Eigen::VectorXf g(size);
+    for (auto& x : g) x = 1e-2F * normal(rng);
+    g[0] = 0.0F;  // a zero second moment: Eigen's fast root flushes it to 0
+    adam.step(params, g, grad_scale);
+    // The reference runs on storage with the parameters' own alignment.
+    Eigen::VectorXf shifted(size + 1);
+    shifted.segment(offset, size) = expected;
+    reference_step(config, t, shifted.segment(offset, size), expected_m, expected_v, g, grad_scale);
+    expected = shifted.segment(offset, size);
+    REQUIRE(same_bits(adam.first_moment(), expected_m));
+    REQUIRE(same_bits(adam.second_moment(), expected_v));
+    REQUIRE(same_bits(params, expected));
+  }
 }

@@ -18,7 +18,7 @@ class Adam {
  public:
   Adam(AdamConfig config, Eigen::Index size);
   // One step on grads · grad_scale (the clipping factor, applied here so the gradient is
-  // read once): moments, bias correction and parameters in one sweep of cache-sized blocks.
+  // read once): moments, bias correction and parameters in one pass over the vectors.
   void step(Eigen::Ref<Eigen::VectorXf> params, const Eigen::Ref<const Eigen::VectorXf>& grads,
             float grad_scale = 1.0F);
 
