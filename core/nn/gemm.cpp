@@ -1,6 +1,7 @@
 #include "core/nn/gemm.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <optional>
 
 #if defined(EIGEN_VECTORIZE_AVX512)
@@ -212,8 +213,134 @@ void multiply(const Operands& o, Index m, Index n, Index k, const EigenBlocking&
   });
 }
 
+// Eigen's kernel takes the rows of a result short of a quarter packet (fewer than 4: the
+// output layers' 3 rows) one at a time, each with a 4-column panel as one packet whose lane
+// 4r + q sums over the depth k ≡ r (mod 4), in four accumulators for k mod 16 in 0–3, 4–7,
+// 8–11 and 12–15. Numbered by l = k mod 16, that is 16 chains of fused multiply-adds per
+// element, chain(l) over k = l, l + 16, ... of the whole 16-steps; then Eigen adds
+// t_r = (chain(r) + chain(4 + r)) + (chain(8 + r) + chain(12 + r)), continues t_r over
+// the remaining whole 4-steps, reduces (t_0 + t_2) + (t_1 + t_3), continues that over the last
+// single steps, and adds the block's sum to c.
+constexpr Index kFewRows = 4;
+constexpr Index kMaxFewRowsDepth = 1024;  // the transposed rows of one depth block, on the stack
+
+std::optional<EigenBlocking> few_rows_blocking(Index m, Index n, Index k) {
+  if (m <= 1 || m >= kFewRows || n <= 1 || k == 0 || m + n + k < 20 || n % 4 != 0) return std::nullopt;
+  Index kc = k, mc = m, nc = n;
+  Eigen::internal::computeProductBlockingSizes<float, float, 1, Index>(kc, mc, nc, 1);
+  if (kc > kMaxFewRowsDepth) return std::nullopt;
+  return EigenBlocking{kc, m};
+}
+
+// What c becomes from its value before the block and the block's sum, as Store for a packet.
+inline float finish_scalar(const Store& s, float before, float sum, Index row) {
+  float value = before + sum;
+  if (s.bias != nullptr) value += s.bias[row];
+  if (s.relu) value = 0.0F > value ? 0.0F : value;  // _mm512_max_ps(0, value), lane by lane
+  return value;
+}
+
+// The sum of one element from its 16 chains, lanes l of `chains`: t_r, the 4-steps
+// [quads_begin, quads_end) with A(i, k) = a_row[k] and B(k) = b_col[k], the reduction, and
+// the single steps up to `depth`.
+inline float few_rows_sum(__m512 chains, const float* a_row, const float* b_col, Index quads_begin, Index quads_end,
+                          Index depth) {
+  // Lane l holds chain(l): add 128-bit lanes pairwise within each 256-bit half (lane r gets
+  // chain(r) + chain(4 + r), lane 8 + r chain(8 + r) + chain(12 + r)), then the halves.
+  const __m512 pairs = _mm512_add_ps(chains, _mm512_shuffle_f32x4(chains, chains, 0xB1));
+  const __m512 fours = _mm512_add_ps(pairs, _mm512_shuffle_f32x4(pairs, pairs, 0x4E));
+  alignas(64) float t[16];
+  _mm512_store_ps(t, fours);
+  for (Index k = quads_begin; k < quads_end; k += 4)
+    for (Index r = 0; r < 4; ++r) t[r] = std::fma(b_col[k + r], a_row[k + r], t[r]);
+  float sum = (t[0] + t[2]) + (t[1] + t[3]);
+  for (Index k = quads_end; k < depth; ++k) sum = std::fma(b_col[k], a_row[k], sum);
+  return sum;
+}
+
+// c (m × n, m < 4) = A·B, then the epilogue, for B(k, j) = b[k + j·ldb] (columns contiguous
+// along the depth, as in the forward product): the chains of an element are one packet along k, A's rows
+// transposed per depth block so they are too.
+void few_rows_along_depth(const float* a, Index lda, const float* b, Index ldb, float* c, Index ldc, Index m, Index n,
+                          Index k, const EigenBlocking& blocking, const RowEpilogue& epilogue) {
+  alignas(64) float rows[(kFewRows - 1) * kMaxFewRowsDepth];
+  for (Index k0 = 0; k0 < k; k0 += blocking.depth_block) {
+    const Index depth = std::min(blocking.depth_block, k - k0);
+    const Index sixteens = depth / 16 * 16, quads = depth / 4 * 4;
+    for (Index i = 0; i < m; ++i)
+      for (Index kk = 0; kk < depth; ++kk) rows[i * depth + kk] = a[i + (k0 + kk) * lda];
+    Store store{k0 > 0};
+    if (k0 + depth == k) store = {store.accumulate, epilogue.bias, epilogue.relu};
+    // Four columns at once: up to 12 independent chains hide the multiply-adds' latency.
+    for (Index j = 0; j < n; j += 4) {
+      __m512 chains[kFewRows - 1][4];
+      for (Index i = 0; i < m; ++i)
+        for (auto& x : chains[i]) x = _mm512_setzero_ps();
+      for (Index kk = 0; kk < sixteens; kk += 16) {
+        for (Index q = 0; q < 4; ++q) {
+          const __m512 column = _mm512_loadu_ps(b + k0 + kk + (j + q) * ldb);
+          for (Index i = 0; i < m; ++i)
+            chains[i][q] = _mm512_fmadd_ps(column, _mm512_loadu_ps(rows + i * depth + kk), chains[i][q]);
+        }
+      }
+      for (Index q = 0; q < 4; ++q) {
+        for (Index i = 0; i < m; ++i) {
+          const float sum =
+              few_rows_sum(chains[i][q], rows + i * depth, b + k0 + (j + q) * ldb, sixteens, quads, depth);
+          float& out = c[i + (j + q) * ldc];
+          out = finish_scalar(store, store.accumulate ? out : 0.0F, sum, i);
+        }
+      }
+    }
+  }
+}
+
+// c (m × n, m < 4) (+)= A·B for B(k, j) = b[j + k·ldb] (rows contiguous along the columns,
+// as in the weight gradient's bᵀ): the same chains with packets along 16 columns, one
+// accumulator per chain, A broadcast.
+void few_rows_along_columns(const float* a, Index lda, const float* b, Index ldb, float* c, Index ldc, Index m, Index n,
+                            Index k, const EigenBlocking& blocking, bool accumulate) {
+  for (Index k0 = 0; k0 < k; k0 += blocking.depth_block) {
+    const Index depth = std::min(blocking.depth_block, k - k0);
+    const Index sixteens = depth / 16 * 16, quads = depth / 4 * 4;
+    const bool add_to_c = accumulate || k0 > 0;
+    for (Index i = 0; i < m; ++i) {
+      const float* row = a + i + k0 * lda;  // A(i, k0 + kk) = row[kk·lda]
+      for (Index j = 0; j < n; j += kPacket) {
+        const __mmask16 lanes = n - j >= kPacket ? __mmask16(0xFFFF) : __mmask16((1U << (n - j)) - 1);
+        const float* column = b + j + k0 * ldb;  // B(k0 + kk, j..) = column[kk·ldb ..]
+        __m512 chain[16];
+        for (auto& x : chain) x = _mm512_setzero_ps();
+        for (Index kk = 0; kk < sixteens; kk += 16)
+          for (Index l = 0; l < 16; ++l)
+            chain[l] = _mm512_fmadd_ps(_mm512_maskz_loadu_ps(lanes, column + (kk + l) * ldb),
+                                       _mm512_set1_ps(row[(kk + l) * lda]), chain[l]);
+        __m512 t[4];
+        for (int r = 0; r < 4; ++r)
+          t[r] = _mm512_add_ps(_mm512_add_ps(chain[r], chain[4 + r]), _mm512_add_ps(chain[8 + r], chain[12 + r]));
+        for (Index kk = sixteens; kk < quads; kk += 4)
+          for (int r = 0; r < 4; ++r)
+            t[r] = _mm512_fmadd_ps(_mm512_maskz_loadu_ps(lanes, column + (kk + r) * ldb),
+                                   _mm512_set1_ps(row[(kk + r) * lda]), t[r]);
+        __m512 sum = _mm512_add_ps(_mm512_add_ps(t[0], t[2]), _mm512_add_ps(t[1], t[3]));
+        for (Index kk = quads; kk < depth; ++kk)
+          sum = _mm512_fmadd_ps(_mm512_maskz_loadu_ps(lanes, column + kk * ldb), _mm512_set1_ps(row[kk * lda]), sum);
+        float* out = c + i + j * ldc;
+        alignas(64) float lane[16];
+        _mm512_store_ps(lane, sum);
+        for (Index q = 0; q < std::min(kPacket, n - j); ++q) out[q * ldc] = (add_to_c ? out[q * ldc] : 0.0F) + lane[q];
+      }
+    }
+  }
+}
+
 // c (+)= a·bᵀ: A is a (packets along its rows), B(k, j) = b(j, k).
 void transposed_rhs(const ConstMatrixRefF& a, const ConstMatrixRefF& b, MatrixRefF& c, bool accumulate) {
+  if (const auto few = few_rows_blocking(a.rows(), b.rows(), a.cols())) {
+    few_rows_along_columns(a.data(), a.outerStride(), b.data(), b.outerStride(), c.data(), c.outerStride(), a.rows(),
+                           b.rows(), a.cols(), *few, accumulate);
+    return;
+  }
   const auto blocking = eigen_blocking(a.rows(), b.rows(), a.cols());
   if (!blocking) {
     transposed_rhs_by_eigen(a, b, c, accumulate);
@@ -318,6 +445,11 @@ void product(const ConstMatrixRefF& a, const ConstMatrixRefF& b, MatrixRefF c, c
   // threshold; the rows must be whole packets (Eigen's remainder rows take another path).
   if (b.cols() == 1 && m > 1 && k > 0 && m + k + 1 >= 20 && m % kPacket == 0) {
     gemv(a.data(), a.outerStride(), m, k, b.data(), c.data(), epilogue);
+    return;
+  }
+  if (const auto few = few_rows_blocking(m, b.cols(), k)) {
+    few_rows_along_depth(a.data(), a.outerStride(), b.data(), b.outerStride(), c.data(), c.outerStride(), m, b.cols(),
+                         k, *few, epilogue);
     return;
   }
   const auto blocking = eigen_blocking(a.rows(), b.cols(), a.cols());
