@@ -175,14 +175,20 @@ void tiles(const Operands& o, Index row_begin, Index row_end, Index col_begin, I
 
 // The transposed product's panels: its rows are a minibatch (64), so 4 packets × 6 columns
 // (24 accumulators, 4 loads and 6 broadcasts per 24 FMAs), narrower at the region's end.
+// Paired tiles hold two accumulators per element, so 3 columns (24) and 2, not 6 (48 would
+// not fit in the 32 registers). Regions are whole packets wide, so the widths add up.
 template <bool Paired>
 void tall_tiles(const Operands& o, Index row_begin, Index row_end, Index col_begin, Index col_end, Index k0,
                 Index depth, const Store& store) {
   Index i = row_begin;
   for (; i + 4 * kPacket <= row_end; i += 4 * kPacket) {
     Index j = col_begin;
-    for (; j + 6 <= col_end; j += 6) tile<4, 6, Paired>(o, i, j, k0, depth, store);
-    for (; j + 4 <= col_end; j += 4) tile<4, 4, Paired>(o, i, j, k0, depth, store);
+    if constexpr (Paired) {
+      for (; col_end - j >= 3 && col_end - j != 4; j += 3) tile<4, 3, true>(o, i, j, k0, depth, store);
+    } else {
+      for (; j + 6 <= col_end; j += 6) tile<4, 6, false>(o, i, j, k0, depth, store);
+      for (; j + 4 <= col_end; j += 4) tile<4, 4, false>(o, i, j, k0, depth, store);
+    }
     for (; j < col_end; j += 2) tile<4, 2, Paired>(o, i, j, k0, depth, store);
   }
   if (i < row_end) tiles<Paired>(o, i, row_end, col_begin, col_end, k0, depth, store);
