@@ -39,14 +39,15 @@ struct Shape {
 // chunks of 16 columns, or 4 for tall matrices, or one chunk below 128 columns), results of
 // 2 and 3 rows (Eigen's one-row-at-a-time kernel: depths with and without 16-, 4- and 1-step
 // remainders, several depth blocks, column counts not a multiple of 16), and shapes that
-// fall back (m % 16 beyond 3 rows, n % 4, row vectors, tiny).
+// fall back (m % 16 beyond 3 rows, n % 4, row vectors, tiny). The heads' input gradients
+// (depth 3 and 1) and 96 × 32 × 80 take the transposed product's direct path.
 const Shape kShapes[] = {
     {256, 64, 256},  {256, 64, 4},  {256, 884, 256}, {64, 64, 64},   {16, 8, 300},  {112, 12, 137}, {128, 20, 9},
     {1024, 64, 256}, {48, 4, 1},    {256, 60, 512},  {3, 64, 256},   {1, 64, 256},  {256, 1, 256},  {255, 64, 256},
     {256, 63, 256},  {16, 4, 2},    {32, 256, 64},   {256, 256, 64}, {256, 4, 64},  {2000, 8, 33},  {256, 64, 1000},
     {64, 16, 2000},  {64, 32, 300}, {256, 1, 4},     {512, 1, 130},  {16, 1, 1000}, {8016, 1, 130}, {16, 1, 3},
     {80, 1, 127},    {3, 256, 64},  {2, 64, 300},    {3, 64, 5000},  {3, 20, 37},   {2, 4, 19},     {3, 12, 5},
-    {3, 8, 1001},    {2, 36, 2050}};
+    {3, 8, 1001},    {2, 36, 2050}, {256, 64, 3},    {256, 64, 1},   {96, 32, 80}};
 
 }  // namespace
 

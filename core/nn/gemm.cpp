@@ -101,12 +101,17 @@ struct Store {
   bool accumulate = false;
   const float* bias = nullptr;
   bool relu = false;
+  ReluGate gate{};  // then zero where the gate is not positive (laid out as c)
 };
 
-inline __m512 finish(const Store& s, __m512 before, __m512 sum, Index row) {
+inline __m512 finish(const Store& s, __m512 before, __m512 sum, Index row, Index col) {
   __m512 value = _mm512_add_ps(before, sum);
   if (s.bias != nullptr) value = _mm512_add_ps(value, _mm512_loadu_ps(s.bias + row));
   if (s.relu) value = _mm512_max_ps(_mm512_setzero_ps(), value);
+  if (s.gate.active != nullptr) {
+    const __m512 gate = _mm512_loadu_ps(s.gate.active + row + col * s.gate.stride);
+    value = _mm512_maskz_mov_ps(_mm512_cmp_ps_mask(gate, _mm512_setzero_ps(), _CMP_GT_OQ), value);
+  }
   return value;
 }
 
@@ -147,7 +152,7 @@ inline void tile(const Operands& o, Index i, Index j, Index k0, Index depth, con
     float* c = o.c + i + (j + q) * o.ldc;
     for (int p = 0; p < P; ++p) {
       const __m512 before = store.accumulate ? _mm512_loadu_ps(c + kPacket * p) : _mm512_setzero_ps();
-      _mm512_storeu_ps(c + kPacket * p, finish(store, before, acc[p][q], i + kPacket * p));
+      _mm512_storeu_ps(c + kPacket * p, finish(store, before, acc[p][q], i + kPacket * p, j + q));
     }
   }
 }
@@ -208,12 +213,12 @@ void for_each_eigen_block(Index m, Index k, const EigenBlocking& blocking, const
 }
 
 // o.c (m×n) (+)= A·B with Eigen's order for a product whose result rows are these rows.
-// The epilogue applies once, after the last depth block.
+// The epilogue and the gate apply once, after the last depth block.
 void multiply(const Operands& o, Index m, Index n, Index k, const EigenBlocking& blocking, bool accumulate,
-              const RowEpilogue& epilogue = {}) {
+              const RowEpilogue& epilogue = {}, const ReluGate& gate = {}) {
   for_each_eigen_block(m, k, blocking, [&](Index first, Index paired, Index end, Index k0, Index depth) {
     Store store{accumulate || k0 > 0};
-    if (k0 + depth == k) store = {store.accumulate, epilogue.bias, epilogue.relu};
+    if (k0 + depth == k) store = {store.accumulate, epilogue.bias, epilogue.relu, gate};
     tiles<false>(o, first, paired, 0, n, k0, depth, store);
     tiles<true>(o, paired, end, 0, n, k0, depth, store);
   });
@@ -376,7 +381,7 @@ inline void gemv_panel(const float* a, Index lda, Index k, const float* b, Index
     if (j2 + chunk >= k) store = {store.accumulate, epilogue.bias, epilogue.relu};
     for (int p = 0; p < P; ++p) {
       const __m512 before = store.accumulate ? _mm512_loadu_ps(c + kPacket * p) : _mm512_setzero_ps();
-      _mm512_storeu_ps(c + kPacket * p, finish(store, before, acc[p], row + kPacket * p));
+      _mm512_storeu_ps(c + kPacket * p, finish(store, before, acc[p], row + kPacket * p, 0));
     }
   }
 }
@@ -483,6 +488,15 @@ void product_transposed_lhs(const ConstMatrixRefF& a, const ConstMatrixRefF& b, 
   if (!blocking || n % kPacket != 0 || scratch.rhs_transposed.size() < room ||
       scratch.product_transposed.size() < room || (gate.active != nullptr && gate.stride != c.outerStride())) {
     product_transposed_lhs_by_eigen(a, b, c, gate);
+    return;
+  }
+  if (m * k <= n * (k + m) && scratch.rhs_transposed.size() >= static_cast<std::size_t>(m * k)) {
+    // A short depth (the output layers' 3 and 1 rows): transposing a (m·k floats) costs
+    // less than transposing b and c, and c is then computed where it lies, as a·b is.
+    float* at = scratch.rhs_transposed.data();
+    transpose(a.data(), k, m, a.outerStride(), at, m);
+    const Operands o{at, m, b.data(), 1, b.outerStride(), c.data(), c.outerStride()};
+    multiply(o, m, n, k, *blocking, false, {}, gate);
     return;
   }
   // cᵀ (n × m) = bᵀ·a: packets run along the n columns of b, a(k, i) is broadcast, and
