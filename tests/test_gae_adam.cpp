@@ -68,7 +68,9 @@ TEST_CASE("gradient clipping scales to the max norm as clip_grad_norm_ does", "[
 namespace {
 
 // The definition Adam::step must reproduce: clip the whole gradient in place, then PyTorch's
-// rule as whole-vector Eigen expressions (no blocks, no kernel).
+// rule over the whole vector (no blocks, no kernel): each moment β·m + (1 − β)·g as one fused
+// multiply-add of g, and the parameters as one Eigen expression (its vectorized √ where its
+// loop runs whole packets).
 void reference_step(const AdamConfig& config, std::int64_t t, Eigen::Ref<Eigen::VectorXf> params, Eigen::VectorXf& m,
                     Eigen::VectorXf& v, Eigen::VectorXf g, float grad_scale) {
   if (grad_scale != 1.0F) g *= grad_scale;
@@ -77,8 +79,10 @@ void reference_step(const AdamConfig& config, std::int64_t t, Eigen::Ref<Eigen::
   const double bias2 = 1.0 - std::pow(config.beta2, static_cast<double>(t));
   const auto step_size = static_cast<float>(config.learning_rate / bias1);
   const auto root_bias2 = static_cast<float>(std::sqrt(bias2));
-  m = b1 * m + (1.0F - b1) * g;
-  v = b2 * v + (1.0F - b2) * g.cwiseAbs2();
+  for (Eigen::Index i = 0; i < g.size(); ++i) {
+    m[i] = std::fma(g[i], 1.0F - b1, b1 * m[i]);
+    v[i] = std::fma(g[i] * g[i], 1.0F - b2, b2 * v[i]);
+  }
   params.array() -= step_size * m.array() / (v.array().sqrt() / root_bias2 + static_cast<float>(config.eps));
 }
 

@@ -36,6 +36,31 @@ StepCoefficients coefficients(const AdamConfig& config, std::int64_t t) {
           static_cast<float>(config.eps)};
 }
 
+}  // namespace
+
+// x·factor + addend in one rounding. A moment's update β·m + (1 − β)·g is this with
+// x = g, addend = β·m: the form GCC's contraction gave the native build's expressions, written
+// out so that the floats no longer depend on the optimizer (-O1, -ffp-contract=off).
+struct FusedMultiplyAdd {
+  float factor;
+  float operator()(float x, float addend) const { return std::fma(x, factor, addend); }
+  template <typename Packet>
+  Packet packetOp(const Packet& x, const Packet& addend) const {
+    return Eigen::internal::pmadd(x, Eigen::internal::pset1<Packet>(factor), addend);
+  }
+};
+
+}  // namespace otec
+
+template <>
+struct Eigen::internal::functor_traits<otec::FusedMultiplyAdd> {
+  enum { Cost = 2 * NumTraits<float>::MulCost, PacketAccess = true };
+};
+
+namespace otec {
+
+namespace {
+
 // The step as Eigen expressions over [start, start + g.size()): the definition the kernel
 // below reproduces, and what runs where it does not (the last floats short of a packet,
 // storage not aligned to packets, builds without AVX-512).
@@ -43,8 +68,8 @@ void update_by_eigen(const StepCoefficients& c, Eigen::Index start, const Eigen:
                      Eigen::VectorXf& m_all, Eigen::VectorXf& v_all, Eigen::Ref<Eigen::VectorXf>& params) {
   auto m = m_all.segment(start, g.size());
   auto v = v_all.segment(start, g.size());
-  m = c.b1 * m + (1.0F - c.b1) * g;
-  v = c.b2 * v + (1.0F - c.b2) * g.cwiseAbs2();
+  m = g.binaryExpr(c.b1 * m, FusedMultiplyAdd{1.0F - c.b1});
+  v = g.cwiseAbs2().binaryExpr(c.b2 * v, FusedMultiplyAdd{1.0F - c.b2});
   params.segment(start, g.size()).array() -= c.step_size * m.array() / (v.array().sqrt() / c.root_bias2 + c.eps);
 }
 
@@ -56,11 +81,10 @@ bool packet_aligned(const float* p) {
 
 #if OTEC_ADAM_KERNEL
 // The whole packets of the step in one pass, each packet through the operations Eigen's
-// vectorized loops apply to it — this build contracts b·m + (1 − b)·g into
-// fma(g, 1 − b, b·m), and Eigen's √ is its fast psqrt (one Newton step on rsqrt14) — so the
-// floats are the expressions' own. One pass instead of three keeps the loads and stores of
-// the moments to one each; the two divisions then bound the time. For packet-aligned
-// moments and parameters; returns how many floats it updated (all whole packets).
+// vectorized loops apply to it — the fused moments, then Eigen's √, its fast psqrt (one
+// Newton step on rsqrt14) — so the floats are the expressions' own. One pass instead of three keeps the loads and
+// stores of the moments to one each; the two divisions then bound the time. For packet-aligned moments and parameters;
+// returns how many floats it updated (all whole packets).
 Eigen::Index update_packets(const StepCoefficients& c, const float* g, float grad_scale, float* m, float* v,
                             float* params, Eigen::Index size) {
   const __m512 b1 = _mm512_set1_ps(c.b1), keep1 = _mm512_set1_ps(1.0F - c.b1);
