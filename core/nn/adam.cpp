@@ -82,9 +82,10 @@ bool packet_aligned(const float* p) {
 #if OTEC_ADAM_KERNEL
 // The whole packets of the step in one pass, each packet through the operations Eigen's
 // vectorized loops apply to it — the fused moments, then Eigen's √, its fast psqrt (one
-// Newton step on rsqrt14) — so the floats are the expressions' own. One pass instead of three keeps the loads and
-// stores of the moments to one each; the two divisions then bound the time. For packet-aligned moments and parameters;
-// returns how many floats it updated (all whole packets).
+// Newton step on rsqrt14) — so the floats are the expressions' own. One pass instead of
+// three loads and stores each vector once per packet; the time is then the L3 traffic of
+// the four vectors (a variant without the divisions was no faster). For packet-aligned
+// moments and parameters; returns how many floats it updated (all whole packets).
 Eigen::Index update_packets(const StepCoefficients& c, const float* g, float grad_scale, float* m, float* v,
                             float* params, Eigen::Index size) {
   const __m512 b1 = _mm512_set1_ps(c.b1), keep1 = _mm512_set1_ps(1.0F - c.b1);

@@ -270,8 +270,8 @@ inline float few_rows_sum(__m512 chains, const float* a_row, const float* b_col,
 }
 
 // c (m × n, m < 4) = A·B, then the epilogue, for B(k, j) = b[k + j·ldb] (columns contiguous
-// along the depth, as in the forward product): the chains of an element are one packet along k, A's rows
-// transposed per depth block so they are too.
+// along the depth, as in the forward product): an element's 16 chains are one packet along
+// k, with A's rows transposed per depth block so that they are contiguous too.
 void few_rows_along_depth(const float* a, Index lda, const float* b, Index ldb, float* c, Index ldc, Index m, Index n,
                           Index k, const EigenBlocking& blocking, const RowEpilogue& epilogue) {
   alignas(64) float rows[(kFewRows - 1) * kMaxFewRowsDepth];
