@@ -5,7 +5,7 @@
 
 #include "app/command.hpp"
 #include "app/sweep_command.hpp"
-#include "core/cl/methods.hpp"
+#include "core/experiment/method_table.hpp"
 #include "core/common/errors.hpp"
 #include "core/common/format.hpp"
 #include "core/experiment/results_csv.hpp"

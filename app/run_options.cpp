@@ -5,7 +5,7 @@
 #include <sstream>
 #include <thread>
 
-#include "core/cl/methods.hpp"
+#include "core/experiment/method_table.hpp"
 #include "core/common/errors.hpp"
 #include "core/common/format.hpp"
 

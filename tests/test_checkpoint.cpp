@@ -42,10 +42,10 @@ TEST_CASE("checkpoint write → read → evaluate is identical", "[experiment][c
   CHECK(back.adam_m == original.adam_m);
   CHECK(back.adam_v == original.adam_v);
   CHECK(back.adam_step == original.adam_step);
-  REQUIRE(back.anchors.size() == 3);  // separate: one per task
-  for (std::size_t a = 0; a < 3; ++a) {
-    CHECK(back.anchors[a].fisher == original.anchors[a].fisher);
-    CHECK(back.anchors[a].parameters == original.anchors[a].parameters);
+  REQUIRE(back.method_state.size() == 2 * 3);  // separate: a Fisher and an anchor per task
+  for (std::size_t i = 0; i < back.method_state.size(); ++i) {
+    CHECK(back.method_state[i].name == (i % 2 == 0 ? "ewc_fisher" : "ewc_anchor"));
+    CHECK(back.method_state[i].values == original.method_state[i].values);
   }
   CHECK(back.regime_names == std::vector<std::string>{"T1", "T2", "T3", "T4"});
   CHECK(back.standardization[1].mean == data.regimes[1].standardization.mean);

@@ -11,8 +11,8 @@
 #include "core/cl/l2.hpp"
 #include "core/cl/l2_init.hpp"
 #include "core/cl/mas.hpp"
-#include "core/cl/methods.hpp"
 #include "core/cl/si.hpp"
+#include "core/experiment/method_table.hpp"
 #include "core/experiment/sweep.hpp"
 
 using namespace otec;
@@ -20,7 +20,25 @@ using namespace otec;
 namespace {
 
 const std::string kSmoke = std::string(OTEC_SOURCE_DIR) + "/configs/smoke.yaml";
-const char* const kPenaltyMethods[] = {"ppo_ewc", "ppo_online_ewc", "ppo_l2", "ppo_l2_init", "ppo_mas", "ppo_si"};
+
+// The names of the table's methods that `keep` selects: the tests below run on every method
+// of a kind, so a new table entry is covered without editing them.
+template <typename Keep>
+std::vector<std::string> methods_where(Keep keep) {
+  std::vector<std::string> names;
+  for (const MethodInfo& m : known_methods()) {
+    if (keep(m)) names.push_back(m.name);
+  }
+  return names;
+}
+std::vector<std::string> methods_with_strength() {
+  return methods_where([](const MethodInfo& m) { return m.strength != nullptr; });
+}
+// The methods that anchor parameters: every method with a strength but behaviour cloning,
+// which anchors the actor's outputs instead (its own test is below).
+std::vector<std::string> parameter_anchoring_methods() {
+  return methods_where([](const MethodInfo& m) { return m.strength != nullptr && m.name != "ppo_bc"; });
+}
 
 struct TinyNet {
   ActorCritic<float> net{4, NetworkConfig{{5, 4}, "tanh", -0.3}};
@@ -172,22 +190,19 @@ TEST_CASE("every method with a strength gives PPO's results bit for bit at λ = 
   RunObserver keep_ppo;
   keep_ppo.task_done = [&](const TaskSnapshot& s) { ppo_params = s.agent.parameters(); };
   const RunResult ppo = run_protocol(config, data, {"ppo", 0, 7}, tasks, nullptr, keep_ppo);
-  std::vector<std::string> methods(std::begin(kPenaltyMethods), std::end(kPenaltyMethods));
-  methods.emplace_back("ppo_bc");
-  for (const auto& method : methods) {
-    INFO(method);
-    Eigen::VectorXf params;
-    RunObserver keep;
-    keep.task_done = [&](const TaskSnapshot& s) { params = s.agent.parameters(); };
-    const RunSpec spec{method, 0.0, 7};
-    const auto regularizer = make_regularizer(spec, config);
-    REQUIRE(regularizer != nullptr);
-    const RunResult run = run_protocol(config, data, spec, tasks, regularizer.get(), keep);
-    CHECK(run.rewards == ppo.rewards);
-    CHECK(run.curve.size() == ppo.curve.size());
-    REQUIRE(params.size() == ppo_params.size());
-    CHECK(std::memcmp(params.data(), ppo_params.data(), sizeof(float) * static_cast<std::size_t>(params.size())) == 0);
-  }
+  const std::string method = GENERATE(from_range(methods_with_strength()));
+  INFO(method);
+  Eigen::VectorXf params;
+  RunObserver keep;
+  keep.task_done = [&](const TaskSnapshot& s) { params = s.agent.parameters(); };
+  const RunSpec spec{method, 0.0, 7};
+  const auto regularizer = make_regularizer(spec, config);
+  REQUIRE(regularizer != nullptr);
+  const RunResult run = run_protocol(config, data, spec, tasks, regularizer.get(), keep);
+  CHECK(run.rewards == ppo.rewards);
+  CHECK(run.curve.size() == ppo.curve.size());
+  REQUIRE(params.size() == ppo_params.size());
+  CHECK(std::memcmp(params.data(), ppo_params.data(), sizeof(float) * static_cast<std::size_t>(params.size())) == 0);
 }
 
 TEST_CASE("with a huge λ every penalty method holds its important parameters at the anchor", "[cl][anchor]") {
@@ -219,15 +234,14 @@ TEST_CASE("with a huge λ every penalty method holds its important parameters at
     return worst;
   };
   const float ppo = drift("ppo", 0.0);
-  for (const char* method : kPenaltyMethods) {
-    const float held = drift(method, 1e7);
-    INFO(method << ": max |θ − θ*| over the important policy parameters " << held << ", PPO " << ppo);
-    CHECK(held < 0.01F);
-    CHECK(held < 0.2F * ppo);
-  }
+  const std::string method = GENERATE(from_range(parameter_anchoring_methods()));
+  const float held = drift(method, 1e7);
+  INFO(method << ": max |θ − θ*| over the important policy parameters " << held << ", PPO " << ppo);
+  CHECK(held < 0.01F);
+  CHECK(held < 0.2F * ppo);
 }
 
-TEST_CASE("a method's state survives state() and restore(), and the method list is complete", "[cl][state]") {
+TEST_CASE("SI's state survives state() and restore(), and an unknown method is an error", "[cl][state]") {
   const TinyNet t;
   Rng rng(4);
   Si si(1.0, SiConfig{});
@@ -243,17 +257,53 @@ TEST_CASE("a method's state survives state() and restore(), and the method list 
   CHECK(copy.path_integral() == si.path_integral());
   CHECK(copy.penalty(t.params) == si.penalty(t.params));
 
-  CHECK(make_regularizer({"ppo_bc", 1.0, 1}, Config{}) != nullptr);
-  CHECK(make_regularizer({"ppo_agem", 0.0, 1}, Config{}) != nullptr);
-  CHECK_FALSE(has_strength("ppo_agem"));
-  for (const char* method : kPenaltyMethods) {
-    INFO(method);
-    CHECK(has_strength(method));
-    CHECK(make_regularizer({method, 1.0, 1}, Config{}) != nullptr);
-  }
-  CHECK_FALSE(has_strength("ppo"));
-  CHECK(make_regularizer({"ppo", 0.0, 1}, Config{}) == nullptr);
   CHECK_THROWS_WITH(method_info("ppo_foo"), Catch::Contains("unknown method 'ppo_foo'"));
+  CHECK_THROWS_WITH(make_regularizer({"ppo_foo", 1.0, 1}, Config{}), Catch::Contains("unknown method 'ppo_foo'"));
+}
+
+TEST_CASE("every method's table entry builds what its kind needs, and its state survives a checkpoint's round trip",
+          "[cl][state][table]") {
+  const Config config = load_config(kSmoke, {"experiment.timesteps_per_task=128"});
+  const MethodInfo& method = method_info(GENERATE(from_range(methods_where([](const MethodInfo&) { return true; }))));
+  INFO(method.name);
+  CHECK_FALSE(method.display.empty());
+  CHECK_FALSE(method.meaning.empty());
+  CHECK(has_strength(method.name) == (method.strength != nullptr));
+  CHECK((method.kind == MethodKind::controller) == (method.controller != nullptr));
+  if (method.strength != nullptr) {
+    CHECK(method_strength(config, method.name) == method.strength(config));
+    CHECK(method.regularizer != nullptr);  // a strength of nothing would be silently plain PPO
+  }
+  if (method.kind != MethodKind::learner) CHECK(method.regularizer == nullptr);
+  const auto regularizer = make_regularizer({method.name, 1.0, 3}, config);
+  CHECK((regularizer != nullptr) == (method.regularizer != nullptr));
+  if (!regularizer) return;
+  // Two tasks, so every method has consolidated once and holds importance, anchors or memories.
+  const ExperimentData data = prepare_experiment(config);
+  const RunSpec spec{method.name, 1.0, 3};
+  // What a checkpoint after the last task keeps, and the penalty then a little off the agent.
+  Eigen::VectorXf moved;
+  std::vector<NamedVector> state;
+  double penalty = 0.0;
+  RunObserver observer;
+  observer.task_done = [&](const TaskSnapshot& s) {
+    moved = s.agent.parameters() * 1.01F;
+    state = s.regularizer->state();
+    penalty = s.regularizer->penalty(moved);
+  };
+  run_protocol(config, data, spec, {0, 1}, regularizer.get(), observer);
+  CHECK_FALSE(state.empty());
+  const auto copy = make_regularizer(spec, config);
+  copy->restore(state);
+  const std::vector<NamedVector> again = copy->state();
+  REQUIRE(again.size() == state.size());
+  for (std::size_t i = 0; i < state.size(); ++i) {
+    CHECK(again[i].name == state[i].name);
+    CHECK(again[i].values == state[i].values);
+  }
+  const ActorCritic<float> net(4, config.network);
+  copy->resume({net, moved});  // as a resumed run does
+  CHECK(copy->penalty(moved) == penalty);
 }
 
 TEST_CASE("the behaviour-cloning term's gradient matches finite differences", "[cl][bc][gradient]") {

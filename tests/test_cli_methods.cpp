@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <set>
 
+#include "core/common/format.hpp"
+#include "core/experiment/method_table.hpp"
 #include "tests/cli_runner.hpp"
 #include "tests/synthetic_netcdf.hpp"
 
@@ -17,8 +19,17 @@ namespace {
 
 namespace fs = std::filesystem;
 const std::string kSmoke = std::string(OTEC_SOURCE_DIR) + "/configs/smoke.yaml";
-const std::string kAllMethods =
-    "ppo,ppo_ewc,ppo_online_ewc,ppo_l2,ppo_l2_init,ppo_mas,ppo_si,ppo_bc,ppo_agem,single_task,multitask";
+// Every method of the table that runs on the smoke config's plant (all but the controllers,
+// which have their own tests): a new entry is run, resumed and evaluated without editing this.
+std::vector<std::string> learning_methods() {
+  std::vector<std::string> names;
+  for (const auto& m : otec::known_methods()) {
+    if (m.kind != otec::MethodKind::controller) names.push_back(m.name);
+  }
+  return names;
+}
+const std::string kAllMethods = otec::join(learning_methods(), ",");
+const std::size_t kMethodCount = learning_methods().size();
 
 // The `method,lambda` prefixes of runs.csv's rows.
 std::set<std::string> run_labels(const fs::path& out) {
@@ -83,8 +94,9 @@ TEST_CASE("ablate --method sweeps any regularized method and its λ = 0 rows are
 TEST_CASE("every method survives interrupt → --resume with identical bytes, and eval reads its checkpoints",
           "[cli][methods][resume]") {
   TempDir dir;
-  // All eleven runs at once (one thread each), long enough to be stopped after their first task.
-  const std::string flags = " --methods " + kAllMethods + " --lambda 20 --seeds 3 --threads 11" +
+  // All runs at once (one thread each), long enough to be stopped after their first task.
+  const std::string flags = " --methods " + kAllMethods + " --lambda 20 --seeds 3 --threads " +
+                            std::to_string(kMethodCount) +
                             " --set experiment.timesteps_per_task=12000 --set network.hidden=[32,32]";
   const auto whole = run_cli("-q train " + kSmoke + flags + " --out " + dir.file("whole"));
   INFO(whole.err);
@@ -122,7 +134,7 @@ TEST_CASE("every method survives interrupt → --resume with identical bytes, an
   }
   const auto ev_rows = lines(slurp(dir.path() / "ev/rewards.csv"));
   evaluated.insert(ev_rows.begin() + 1, ev_rows.end());
-  CHECK(final_rows.size() == 11 * 4);
+  CHECK(final_rows.size() == kMethodCount * 4);
   CHECK(evaluated == final_rows);
 }
 

@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <set>
 
+#include "core/common/format.hpp"
+#include "core/experiment/checkpoint.hpp"
 #include "tests/cli_runner.hpp"
 #include "tests/synthetic_netcdf.hpp"
 
@@ -158,4 +160,50 @@ TEST_CASE("one run of configs/open_cycle.yaml reproduces its rows of the committ
     }
     CHECK(lines(slurp(dir.path() / "oc" / file)) == theirs);
   }
+}
+
+TEST_CASE("every committed checkpoint of results/ still reads, and eval of the final ones reproduces their rows",
+          "[paper][cli][checkpoint]") {
+  // Checkpoints written by earlier versions of the writer stay readable: each one's R rows
+  // are the committed rewards.csv's rows of its run, and evaluating the final ones gives
+  // the committed rows of rewards.csv and plant.csv again.
+  const fs::path results = std::string(OTEC_SOURCE_DIR) + "/results";
+  std::size_t files = 0;
+  for (const auto& entry : fs::directory_iterator(results)) {
+    const fs::path checkpoints = entry.path() / "checkpoints";
+    if (!fs::is_directory(checkpoints)) continue;
+    INFO(checkpoints.string());
+    const std::vector<std::string> committed = lines(slurp(entry.path() / "rewards.csv"));
+    const std::set<std::string> committed_rows(committed.begin() + 1, committed.end());
+    for (const auto& file : fs::recursive_directory_iterator(checkpoints)) {
+      if (file.path().extension() != ".nc") continue;
+      INFO(file.path().string());
+      const otec::Checkpoint c = otec::read_checkpoint(file.path());
+      ++files;
+      // rewards.csv's key for row j of R is method,lambda,seed,trained_through,task.
+      for (std::size_t j = 0; j < c.rewards.size(); ++j) {
+        for (std::size_t k = 0; k < c.regime_names.size(); ++k) {
+          const std::string key = c.method + "," + otec::format_double(c.lambda) + "," + std::to_string(c.seed) + "," +
+                                  c.task_order[j] + "," + c.regime_names[k] + "," +
+                                  otec::format_double(c.rewards[j][k]) + ",";
+          const auto row = committed_rows.lower_bound(key);
+          CHECK((row != committed_rows.end() && row->rfind(key, 0) == 0));
+        }
+      }
+    }
+    TempDir dir;
+    const auto ev = run_cli("-q eval --checkpoints " + checkpoints.string() + " --out " + dir.file("ev"));
+    INFO(ev.err);
+    REQUIRE(ev.status == 0);
+    for (const char* name : {"rewards.csv", "plant.csv"}) {
+      if (!fs::exists(entry.path() / name)) continue;
+      INFO(name);
+      const std::vector<std::string> evaluated = lines(slurp(dir.path() / "ev" / name));
+      const std::vector<std::string> rows = lines(slurp(entry.path() / name));
+      const std::set<std::string> all(rows.begin(), rows.end());
+      CHECK(evaluated.size() > 1);
+      for (const auto& row : evaluated) CHECK(all.count(row) == 1);
+    }
+  }
+  CHECK(files >= 100);  // results/open_cycle's 25 runs × 4 tasks
 }

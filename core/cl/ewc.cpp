@@ -64,6 +64,28 @@ void Ewc::add_gradient(const Eigen::Ref<const Eigen::VectorXf>& parameters, Eige
   for (const auto& a : anchors_) gradient.array() += scale * a.fisher.array() * (parameters - a.parameters).array();
 }
 
+std::vector<NamedVector> Ewc::state() const {
+  std::vector<NamedVector> state;
+  for (const EwcAnchor& a : anchors_) {
+    state.push_back({std::string(kEwcFisherName), a.fisher});
+    state.push_back({std::string(kEwcAnchorName), a.parameters});
+  }
+  return state;
+}
+
+void Ewc::restore(const std::vector<NamedVector>& state) {
+  if (state.size() % 2 != 0) throw InputError("checkpoint: EWC state is not pairs of Fisher and anchor");
+  std::vector<EwcAnchor> anchors;
+  for (std::size_t i = 0; i < state.size(); i += 2) {
+    if (state[i].name != kEwcFisherName || state[i + 1].name != kEwcAnchorName ||
+        state[i].values.size() != state[i + 1].values.size()) {
+      throw InputError("checkpoint: EWC state is not pairs of Fisher and anchor");
+    }
+    anchors.push_back({state[i].values, state[i + 1].values});
+  }
+  anchors_ = std::move(anchors);
+}
+
 void Ewc::consolidate(const Eigen::VectorXf& task_fisher, const Eigen::VectorXf& parameters) {
   if (mode_ == FisherMode::separate || anchors_.empty()) {
     anchors_.push_back({task_fisher, parameters});

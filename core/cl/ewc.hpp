@@ -19,6 +19,10 @@ FisherMode parse_fisher_mode(const std::string& name);
 Eigen::VectorXf diagonal_fisher(const ActorCritic<float>& network, const Eigen::VectorXf& parameters,
                                 const Eigen::MatrixXf& states, Rng& rng, bool include_critic);
 
+// The names of EWC's state vectors (checkpoints keep them as the matrices `fisher` and `anchor`).
+inline constexpr const char* kEwcFisherName = "ewc_fisher";
+inline constexpr const char* kEwcAnchorName = "ewc_anchor";
+
 struct EwcAnchor {
   Eigen::VectorXf fisher;
   Eigen::VectorXf parameters;  // θ*
@@ -35,7 +39,9 @@ class Ewc final : public Regularizer {
   // Combines one task's Fisher with what came before, as the mode says.
   void consolidate(const Eigen::VectorXf& task_fisher, const Eigen::VectorXf& parameters);
   const std::vector<EwcAnchor>& anchors() const { return anchors_; }
-  std::vector<EwcAnchor>& anchors() { return anchors_; }  // for checkpoints
+  // Every anchor as the pair ("ewc_fisher", F), ("ewc_anchor", θ*), in anchor order.
+  std::vector<NamedVector> state() const override;
+  void restore(const std::vector<NamedVector>& state) override;
   double lambda() const { return lambda_; }
   void set_strength(double lambda) override { lambda_ = lambda; }
 

@@ -12,7 +12,6 @@
 #include <string>
 #include <vector>
 
-#include "core/cl/ewc.hpp"
 #include "core/experiment/protocol.hpp"
 
 namespace otec {
@@ -33,8 +32,9 @@ struct Checkpoint {
   Eigen::VectorXf parameters;
   Eigen::VectorXf adam_m, adam_v;
   std::int64_t adam_step = 0;
-  std::vector<EwcAnchor> anchors;         // EWC's (and online EWC's); empty for the other methods
-  std::vector<NamedVector> method_state;  // the other methods' (importance, anchor, SI's ω...)
+  // The regularizer's state(): EWC's (fisher, anchor) pairs, the other methods' importance,
+  // anchor, SI's ω, memories...
+  std::vector<NamedVector> method_state;
   std::vector<std::string> regime_names;
   std::vector<Standardization> standardization;
   std::string rng_action, rng_minibatch, rng_fisher;
@@ -75,7 +75,7 @@ void write_checkpoint(const std::filesystem::path& path, const Checkpoint& check
 Checkpoint read_checkpoint(const std::filesystem::path& path);
 
 // The point a run resumes from: its results so far, and a restore of the agent (parameters,
-// Adam, random streams) and of EWC's anchors. Throws InputError if the checkpoint does not
+// Adam, random streams) and of the regularizer's state. Throws InputError if the checkpoint does not
 // belong to `spec` trained on `tasks` (regime indices of `data`).
 ResumePoint resume_point(const Checkpoint& checkpoint, const RunSpec& spec, const std::vector<std::size_t>& tasks,
                          const ExperimentData& data, const std::string& origin);

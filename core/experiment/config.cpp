@@ -4,10 +4,11 @@
 #include <cmath>
 #include <set>
 
-#include "core/cl/methods.hpp"
 #include "core/common/errors.hpp"
 #include "core/common/format.hpp"
 #include "core/env/open_cycle_plant.hpp"
+#include "core/experiment/config_check.hpp"
+#include "core/experiment/method_table.hpp"
 #include "core/sst/cf_time.hpp"
 
 namespace otec {
@@ -43,18 +44,7 @@ void describe(ConfigVisitor& v, Config& c) {
 
 namespace {
 
-class Checker {
- public:
-  explicit Checker(const ConfigMarks& marks) : marks_(marks) {}
-  void require(bool ok, const std::string& path, const std::string& message) const {
-    if (!ok) throw InputError(marks_.where(path) + path + ": " + message);
-  }
-
- private:
-  const ConfigMarks& marks_;
-};
-
-void validate_window(const WindowConfig& w, const Checker& check) {
+void validate_window(const WindowConfig& w, const ConfigCheck& check) {
   const std::pair<const char*, int> fields[] = {{"lat_cells", w.lat_cells},   {"lon_cells", w.lon_cells},
                                                 {"time_steps", w.time_steps}, {"lat_stride", w.lat_stride},
                                                 {"lon_stride", w.lon_stride}, {"time_stride", w.time_stride}};
@@ -64,7 +54,7 @@ void validate_window(const WindowConfig& w, const Checker& check) {
   }
 }
 
-void validate_regime(const RegimeConfig& r, const std::string& path, const Checker& check) {
+void validate_regime(const RegimeConfig& r, const std::string& path, const ConfigCheck& check) {
   check.require(!r.name.empty(), path + ".name", "must not be empty");
   const auto& lat = r.region.lat;
   check.require(lat.size() == 2, path + ".region.lat", "expected [south, north]");
@@ -95,7 +85,7 @@ void validate_regime(const RegimeConfig& r, const std::string& path, const Check
                 "penalties must be finite numbers");
 }
 
-void validate_learning(const Config& c, const Checker& check) {
+void validate_learning(const Config& c, const ConfigCheck& check) {
   check.require(c.env.pumping_loss > 0, "env.pumping_loss",
                 "must be positive, got " + format_double(c.env.pumping_loss));
   if (const auto problem = plant_problem(c.env.open_cycle))
@@ -104,10 +94,6 @@ void validate_learning(const Config& c, const Checker& check) {
   for (int w : c.network.hidden)
     check.require(w > 0, "network.hidden", "widths must be positive, got " + std::to_string(w));
   check.require(std::isfinite(c.network.log_std_init), "network.log_std_init", "must be a finite number");
-  check.require(c.controllers.esc_step > 0 && c.controllers.esc_step < 1, "controllers.esc_step",
-                "must lie in (0, 1), got " + format_double(c.controllers.esc_step));
-  check.require(c.controllers.model_error >= 0 && c.controllers.model_error < 1, "controllers.model_error",
-                "must lie in [0, 1), got " + format_double(c.controllers.model_error));
   const PpoConfig& p = c.ppo;
   check.require(p.learning_rate > 0, "ppo.learning_rate", "must be positive");
   check.require(p.n_steps > 1, "ppo.n_steps", "must be at least 2");
@@ -133,7 +119,7 @@ void validate_learning(const Config& c, const Checker& check) {
     } catch (const InputError& error) {
       check.require(false, "experiment.methods", error.what());
     }
-    check.require(!method_info(m).controller || c.env.is_open_cycle(), "experiment.methods",
+    check.require(method_info(m).kind != MethodKind::controller || c.env.is_open_cycle(), "experiment.methods",
                   "the controller " + m + " runs the open-cycle plant: set env.plant: open_cycle");
   }
   for (double l : e.lambda) check.require(l >= 0, "experiment.lambda", "must not be negative, got " + format_double(l));
@@ -156,25 +142,16 @@ void validate_learning(const Config& c, const Checker& check) {
                 "must be positive (°C), got " + format_double(cl.detector.threshold));
   check.require(cl.detector.min_gap >= 0, "cl.detector.min_gap", "must not be negative");
   check.require(e.sp_alpha >= 0 && e.sp_alpha <= 1, "experiment.sp_alpha", "must lie in [0, 1]");
-  check.require(c.ewc.online_decay >= 0 && c.ewc.online_decay <= 1, "ewc.online_decay", "must lie in [0, 1]");
-  const std::pair<const char*, double> strengths[] = {
-      {"ewc.lambda", c.ewc.lambda}, {"online_ewc.lambda", c.online_ewc.lambda},
-      {"l2.lambda", c.l2.lambda},   {"l2_init.lambda", c.l2_init.lambda},
-      {"mas.lambda", c.mas.lambda}, {"si.lambda", c.si.lambda},
-      {"bc.lambda", c.bc.lambda}};
-  for (const auto& [key, value] : strengths) {
-    check.require(value >= 0, key, "must not be negative, got " + format_double(value));
+  // Each method's section, whether or not experiment.methods lists it: a key set is a key checked.
+  for (const MethodInfo& method : known_methods()) {
+    if (method.validate != nullptr) method.validate(c, check);
   }
-  check.require(c.online_ewc.decay >= 0 && c.online_ewc.decay <= 1, "online_ewc.decay", "must lie in [0, 1]");
-  check.require(c.si.damping > 0, "si.damping", "must be positive, got " + format_double(c.si.damping));
-  check.require(c.bc.memory_per_task >= 1, "bc.memory_per_task", "must be at least 1");
-  check.require(c.agem.memory_per_task >= 1, "agem.memory_per_task", "must be at least 1");
 }
 
 }  // namespace
 
 void validate_config(const Config& c, const ConfigMarks& marks) {
-  const Checker check(marks);
+  const ConfigCheck check(marks);
   check.require(!c.name.empty(), "name", "must not be empty");
   check.require(c.name.find('/') == std::string::npos, "name", "must not contain '/'");
   const FeatureConfig& f = c.pipeline.features;
@@ -218,24 +195,12 @@ Config load_config_text(const std::string& yaml, const std::string& origin) {
 std::string protocol_method_problem(const ExperimentConfig& e) {
   if (e.protocol == "sequential") return "";
   for (const auto& m : e.methods) {
-    if (method_info(m).fresh_per_task || method_info(m).round_robin) {
+    if (method_info(m).kind == MethodKind::reference) {
       return "the reference " + m + " is defined for the sequential protocol only (experiment.protocol: " + e.protocol +
              ")";
     }
   }
   return "";
-}
-
-double method_strength(const Config& config, const std::string& method) {
-  const std::string& section = method_info(method).section;
-  if (section == "ewc") return config.ewc.lambda;
-  if (section == "online_ewc") return config.online_ewc.lambda;
-  if (section == "l2") return config.l2.lambda;
-  if (section == "l2_init") return config.l2_init.lambda;
-  if (section == "mas") return config.mas.lambda;
-  if (section == "si") return config.si.lambda;
-  if (section == "bc") return config.bc.lambda;
-  return 0.0;
 }
 
 std::string resolved_config_yaml(Config config) {

@@ -46,9 +46,6 @@ struct Config {
 // single-task and multitask references are defined for the sequential protocol.
 std::string protocol_method_problem(const ExperimentConfig& experiment);
 
-// The strength λ of `method` when experiment.lambda is empty (0 for plain PPO).
-double method_strength(const Config& config, const std::string& method);
-
 void describe(ConfigVisitor& v, Config& c);
 
 // Reads `file`, applies `--set` overrides in order, validates. Throws InputError.

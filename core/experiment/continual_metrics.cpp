@@ -5,8 +5,8 @@
 #include <limits>
 #include <set>
 
-#include "core/cl/methods.hpp"
 #include "core/common/format.hpp"
+#include "core/experiment/method_table.hpp"
 
 namespace otec {
 namespace {
@@ -29,10 +29,7 @@ double mean_of_defined(const std::vector<double>& values) {
 
 }  // namespace
 
-bool is_sequential(const std::string& method) {
-  const MethodInfo& info = method_info(method);
-  return !info.fresh_per_task && !info.round_robin;
-}
+bool is_sequential(const std::string& method) { return method_info(method).kind != MethodKind::reference; }
 
 double forward_transfer(double auc, double auc_reference) {
   if (std::isnan(auc) || std::isnan(auc_reference) || auc_reference >= 1.0) return kNan;

@@ -35,8 +35,8 @@ struct ContinualMetrics {
   std::string reference;
 };
 
-// Whether a method is a sequential learner (not single_task or multitask), the only kind that
-// has forgetting and forward transfer.
+// Whether a method is not one of the references (single_task, multitask): the kinds whose runs
+// have forgetting and forward transfer of their own.
 bool is_sequential(const std::string& method);
 
 // FT_k from the two (clipped) AUCs; NaN when the reference is perfect (AUC_k^b = 1) or either is NaN.

@@ -10,10 +10,11 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "core/cl/methods.hpp"
 #include "core/cl/wasserstein.hpp"
 #include "core/common/errors.hpp"
 #include "core/common/format.hpp"
+#include "core/experiment/method_table.hpp"
+#include "core/experiment/task_strategy.hpp"
 
 namespace otec {
 
@@ -155,51 +156,6 @@ double normalized_score(double reward, double oracle, double random) {
 
 namespace {
 
-// The multitask reference's environments: one per task, visited in turn (T1, T2, …, TK, T1, …),
-// each episode continuing where it stood; its task j is the j-th K-th of its rollouts, as many
-// as a sequential task has.
-class RoundRobin {
- public:
-  // `tasks_done`: tasks already trained (a resumed run), whose rollouts are skipped.
-  RoundRobin(const Config& config, const ExperimentData& data, const std::vector<std::size_t>& tasks,
-             std::size_t tasks_done)
-      : n_steps_(config.ppo.n_steps),
-        rollouts_per_task_((config.experiment.timesteps_per_task + n_steps_ - 1) / n_steps_) {
-    const auto count = static_cast<long>(tasks.size());
-    const long done = static_cast<long>(tasks_done) * rollouts_per_task_;
-    envs_.reserve(tasks.size());
-    for (std::size_t k = 0; k < tasks.size(); ++k) {
-      envs_.emplace_back(data.train[tasks[k]], config.env);
-      // An episode is one pass over the split: after m steps it stands at m mod length.
-      const long visits = done / count + (static_cast<long>(k) < done % count ? 1 : 0);
-      const Eigen::Index position = (visits * n_steps_) % envs_[k].length();
-      cursors_.push_back({envs_[k].seek(position), position == 0});
-    }
-  }
-
-  void train_task(PpoAgent& agent, std::size_t task, Regularizer* regularizer,
-                  const std::function<void(long)>& after_rollout) {
-    for (long r = 0; r < rollouts_per_task_; ++r) {
-      const auto k = static_cast<std::size_t>((static_cast<long>(task) * rollouts_per_task_ + r) %
-                                              static_cast<long>(envs_.size()));
-      agent.set_cursor(cursors_[k]);
-      agent.collect_rollout(envs_[k]);
-      cursors_[k] = agent.cursor();
-      agent.update(regularizer);
-      after_rollout((r + 1) * n_steps_);
-    }
-  }
-
- private:
-  long n_steps_, rollouts_per_task_;
-  std::vector<OtecEnv> envs_;
-  std::vector<PpoAgent::EnvCursor> cursors_;
-};
-
-}  // namespace
-
-namespace {
-
 // What a checkpoint keeps of a run's stream beyond the agent and the regularizer, one line each.
 std::string protocol_state(const RegimeStream& stream, const ConsolidationSchedule* schedule, const PpoAgent& agent,
                            const StreamTotals& online) {
@@ -232,10 +188,51 @@ void restore_protocol_state(const std::string& text, RegimeStream& stream, Conso
   agent.set_cursor({stream.observation(), episode_start});
 }
 
+// A resumed run's results so far, with the agent, the regularizer, the stream and the schedule
+// put back as they were after its last completed task.
+RunResult resume_run(const ResumePoint& resume, const RunSpec& spec, RegimeStream& stream,
+                     ConsolidationSchedule* schedule, PpoAgent& agent, Regularizer* regularizer) {
+  RunResult result = resume.history;
+  resume.restore(agent, regularizer);
+  if (!resume.protocol_state.empty()) {
+    try {
+      restore_protocol_state(resume.protocol_state, stream, schedule, agent, result.online);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(spec.label() + ": checkpoint protocol state: " + e.what());
+    }
+  }
+  if (schedule != nullptr) {
+    result.consolidations = schedule->events();
+    regularizer->set_strength(schedule->strength());
+    regularizer->resume({agent.network(), agent.parameters()});
+  }
+  return result;
+}
+
+// The samples the stream served since the last call, the first at run step `before` + 1: into
+// the online totals (when the references per sample exist) and the schedule's detector.
+void take_served(RegimeStream& stream, const ExperimentData& data, long before, ConsolidationSchedule* schedule,
+                 StreamTotals& online) {
+  const bool references = !data.sample_oracle.empty();
+  long step = before;
+  for (const ServedSample& s : stream.log()) {
+    ++step;
+    if (references) {
+      online.reward += s.reward;
+      online.oracle += data.sample_oracle[s.regime][s.sample];
+      online.random += data.sample_random[s.regime][s.sample];
+    }
+    if (schedule != nullptr) {
+      const RegimeSplit& split = data.train[s.regime];
+      schedule->observe(step, split.warm[s.sample], split.dt_hat[s.sample]);
+    }
+  }
+  online.steps += static_cast<long>(stream.log().size());
+  stream.clear_log();
+}
+
 }  // namespace
 
-// Longer than readability-function-size's 80 lines, listed: the protocol's loop and its resume, references and
-// consolidation hooks; to be split into strategies. NOLINTNEXTLINE(readability-function-size)
 RunResult run_protocol(const Config& config, const ExperimentData& data, const RunSpec& spec,
                        const std::vector<std::size_t>& tasks, Regularizer* regularizer, const RunObserver& observer,
                        const ResumePoint* resume) {
@@ -244,38 +241,20 @@ RunResult run_protocol(const Config& config, const ExperimentData& data, const R
     return std::make_unique<PpoAgent>(static_cast<int>(observation_size(config.pipeline.features)), config.network,
                                       config.ppo, static_cast<std::uint64_t>(spec.seed));
   };
-  // The single-task reference trains a fresh agent (same seed) on each task alone.
-  const bool fresh_per_task = method_info(spec.method).fresh_per_task;
   const ExperimentData::Protocol plan = protocol_of(config);
   RegimeStream stream(data.train, config.env, {tasks, plan.steps_per_task, plan.transition_steps},
                       Rng(static_cast<std::uint64_t>(spec.seed), kMixingStream));
   std::optional<ConsolidationSchedule> schedule;
   if (regularizer != nullptr) schedule.emplace(config.cl, spec.lambda, boundary_distances(config, data, tasks));
-  const bool online = !data.sample_oracle.empty();
   std::unique_ptr<PpoAgent> owner = fresh_agent();
-  if (resume != nullptr) {
-    result = resume->history;
-    resume->restore(*owner, regularizer);
-    if (!resume->protocol_state.empty()) {
-      try {
-        restore_protocol_state(resume->protocol_state, stream, schedule ? &*schedule : nullptr, *owner, result.online);
-      } catch (const std::invalid_argument& e) {
-        throw InputError(spec.label() + ": checkpoint protocol state: " + e.what());
-      }
-    }
-    if (schedule) {
-      result.consolidations = schedule->events();
-      regularizer->set_strength(schedule->strength());
-      regularizer->resume({owner->network(), owner->parameters()});
-    }
-  }
+  if (resume != nullptr)
+    result = resume_run(*resume, spec, stream, schedule ? &*schedule : nullptr, *owner, regularizer);
   result.spec = spec;
   result.tasks = tasks;
   const long interval = config.experiment.eval_interval > 0 ? config.experiment.eval_interval : config.ppo.n_steps;
   std::size_t j = result.rewards.size();
   long task_steps = 0;
-  std::optional<RoundRobin> multitask;
-  if (method_info(spec.method).round_robin) multitask.emplace(config, data, tasks, j);
+  const std::unique_ptr<TaskStrategy> strategy = method_info(spec.method).strategy(config, data, tasks, j);
   const auto consolidate = [&](PpoAgent& agent) {
     // Algorithm 1, lines 16–17: the Fisher on the final rollout, then θ* ← θ.
     regularizer->end_task(
@@ -287,7 +266,7 @@ RunResult run_protocol(const Config& config, const ExperimentData& data, const R
     for (; j < tasks.size(); ++j) {
       if (observer.stop_requested()) throw RunInterrupted();
       task_steps = 0;
-      if (fresh_per_task && j > 0) owner = fresh_agent();
+      if (strategy->fresh_agent(j)) owner = fresh_agent();
       PpoAgent& agent = *owner;
       const bool boundaries = config.cl.at_boundaries();
       if (regularizer != nullptr && (boundaries || result.run_steps == 0)) {
@@ -297,21 +276,7 @@ RunResult run_protocol(const Config& config, const ExperimentData& data, const R
         const long before = result.run_steps;
         result.run_steps += done - task_steps;
         task_steps = done;
-        long step = before;
-        for (const ServedSample& s : stream.log()) {
-          ++step;
-          if (online) {
-            result.online.reward += s.reward;
-            result.online.oracle += data.sample_oracle[s.regime][s.sample];
-            result.online.random += data.sample_random[s.regime][s.sample];
-          }
-          if (schedule) {
-            const RegimeSplit& split = data.train[s.regime];
-            schedule->observe(step, split.warm[s.sample], split.dt_hat[s.sample]);
-          }
-        }
-        result.online.steps += static_cast<long>(stream.log().size());
-        stream.clear_log();
+        take_served(stream, data, before, schedule ? &*schedule : nullptr, result.online);
         if (config.experiment.train_stats) {
           const double penalty = regularizer != nullptr ? regularizer->penalty(agent.parameters()) : 0.0;
           result.updates.push_back({j, result.run_steps, agent.last_update(), penalty});
@@ -326,19 +291,15 @@ RunResult run_protocol(const Config& config, const ExperimentData& data, const R
         }
         if (observer.stop_requested()) throw RunInterrupted();
       };
-      if (multitask) {
-        multitask->train_task(agent, j, regularizer, after_rollout);
-      } else {
-        const bool reset = stream.begin_task(j);
-        agent.train_task(stream, config.experiment.timesteps_per_task, regularizer, after_rollout, reset);
-      }
+      strategy->train_task(agent, j, stream, regularizer, after_rollout);
       if (schedule && boundaries) consolidate(agent);
       result.rewards.push_back(evaluate_all(agent, data, config.env));
       if (config.env.is_open_cycle()) result.plant.push_back(evaluate_plant_all(agent, data, config.env));
       if (observer.task_done) {
         observer.task_done(
             {spec, j, data.regimes[tasks[j]].config.name, task_steps, result.rewards.back(), agent, regularizer, result,
-             multitask ? "" : protocol_state(stream, schedule ? &*schedule : nullptr, agent, result.online)});
+             strategy->uses_stream() ? protocol_state(stream, schedule ? &*schedule : nullptr, agent, result.online)
+                                     : ""});
       }
     }
   } catch (const NumericalError& e) {

@@ -6,11 +6,11 @@
 #include <limits>
 #include <sstream>
 
-#include "core/cl/methods.hpp"
 #include "core/common/errors.hpp"
 #include "core/common/format.hpp"
 #include "core/common/text_table.hpp"
 #include "core/experiment/continual_metrics.hpp"
+#include "core/experiment/method_table.hpp"
 #include "core/experiment/metrics.hpp"
 #include "core/experiment/paper_reference.hpp"
 #include "core/experiment/stream_metrics.hpp"
@@ -289,7 +289,7 @@ std::string table8(const ResultSet& set) {
     std::vector<double> out;
     for (std::size_t i = 0; i < g.runs.size(); ++i) {
       const RunResult& run = *g.runs[i];
-      if (column.of_final_agent && method_info(run.spec.method).fresh_per_task) {
+      if (column.of_final_agent && !method_info(run.spec.method).one_agent) {
         out.push_back(std::numeric_limits<double>::quiet_NaN());
         continue;
       }

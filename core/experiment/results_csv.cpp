@@ -4,12 +4,12 @@
 #include <cmath>
 #include <map>
 
-#include "core/cl/methods.hpp"
 #include "core/common/csv.hpp"
 #include "core/common/format.hpp"
 #include "core/common/text_table.hpp"
 #include "core/experiment/checkpoint.hpp"
 #include "core/experiment/continual_metrics.hpp"
+#include "core/experiment/method_table.hpp"
 #include "core/experiment/metrics.hpp"
 #include "core/experiment/stream_metrics.hpp"
 

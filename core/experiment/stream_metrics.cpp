@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/experiment/continual_metrics.hpp"
+#include "core/experiment/method_table.hpp"
 
 namespace otec {
 
@@ -32,7 +33,7 @@ DetectionStats detection_stats(const RunResult& run, const ExperimentData::Proto
   return stats;
 }
 
-bool consolidates(const RunSpec& spec) { return spec.method != "ppo" && is_sequential(spec.method); }
+bool consolidates(const RunSpec& spec) { return method_info(spec.method).regularizer != nullptr; }
 
 std::vector<CycleReturn> cycle_returns(const RunResult& run, const ExperimentData& data) {
   std::vector<CycleReturn> out;

@@ -5,15 +5,7 @@
 #include <mutex>
 #include <thread>
 
-#include "core/cl/agem.hpp"
-#include "core/cl/behaviour_cloning.hpp"
-#include "core/cl/ewc.hpp"
-#include "core/cl/l2.hpp"
-#include "core/cl/l2_init.hpp"
-#include "core/cl/mas.hpp"
-#include "core/cl/methods.hpp"
-#include "core/cl/si.hpp"
-#include "core/experiment/controller_run.hpp"
+#include "core/experiment/method_table.hpp"
 
 namespace otec {
 
@@ -28,26 +20,6 @@ std::vector<RunSpec> run_matrix(const Config& config) {
     }
   }
   return specs;
-}
-
-std::unique_ptr<Regularizer> make_regularizer(const RunSpec& spec, const Config& config) {
-  const std::string& m = spec.method;
-  if (m == "ppo_ewc") return std::make_unique<Ewc>(spec.lambda, config.ewc);
-  if (m == "ppo_online_ewc") {
-    EwcConfig online;
-    online.fisher = "online";
-    online.online_decay = config.online_ewc.decay;
-    online.regularize_critic = config.online_ewc.regularize_critic;
-    return std::make_unique<Ewc>(spec.lambda, online);
-  }
-  if (m == "ppo_l2") return std::make_unique<L2>(spec.lambda, config.l2);
-  if (m == "ppo_l2_init") return std::make_unique<L2Init>(spec.lambda, config.l2_init);
-  if (m == "ppo_mas") return std::make_unique<Mas>(spec.lambda, config.mas);
-  if (m == "ppo_si") return std::make_unique<Si>(spec.lambda, config.si);
-  const auto seed = static_cast<std::uint64_t>(spec.seed);
-  if (m == "ppo_bc") return std::make_unique<BehaviourCloning>(spec.lambda, config.bc, seed, config.ppo.batch_size);
-  if (m == "ppo_agem") return std::make_unique<Agem>(config.agem, config.ppo, seed);
-  return nullptr;
 }
 
 std::vector<RunResult> run_sweep(const Config& config, const ExperimentData& data, const std::vector<RunSpec>& specs,
@@ -67,8 +39,9 @@ std::vector<RunResult> run_sweep(const Config& config, const ExperimentData& dat
           if (results[i].rewards.size() != tasks.size()) results[i].status = RunStatus::interrupted;
           continue;
         }
-        if (method_info(specs[i].method).controller) {
-          results[i] = run_controller(config, data, specs[i], tasks);
+        const MethodInfo& method = method_info(specs[i].method);
+        if (method.controller != nullptr) {
+          results[i] = method.controller(config, data, specs[i], tasks);
           continue;
         }
         const auto regularizer = make_regularizer(specs[i], config);

@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "core/experiment/method_table.hpp"
 #include "core/experiment/protocol.hpp"
 
 namespace otec {
@@ -14,9 +15,6 @@ namespace otec {
 // PPO once per seed (λ = 0); a regularized method once per λ per seed, λ from
 // experiment.lambda or, when that is empty, the method's own strength. Order: method, λ, seed.
 std::vector<RunSpec> run_matrix(const Config& config);
-
-// The regularizer a method needs, at the run's λ (nullptr for plain PPO).
-std::unique_ptr<Regularizer> make_regularizer(const RunSpec& spec, const Config& config);
 
 // Runs every spec on all tasks; `observer` may be called from several threads at once.
 // `resume[i]`, if given and set, is where run i picks up. A run that fails numerically or is

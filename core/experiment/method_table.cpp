@@ -1,0 +1,220 @@
+#include "core/experiment/method_table.hpp"
+
+#include "core/cl/agem.hpp"
+#include "core/cl/behaviour_cloning.hpp"
+#include "core/cl/ewc.hpp"
+#include "core/cl/l2.hpp"
+#include "core/cl/l2_init.hpp"
+#include "core/cl/mas.hpp"
+#include "core/cl/si.hpp"
+#include "core/common/errors.hpp"
+#include "core/common/format.hpp"
+#include "core/experiment/config.hpp"
+#include "core/experiment/config_check.hpp"
+#include "core/experiment/controller_run.hpp"
+
+namespace otec {
+namespace {
+
+void require_strength(const ConfigCheck& check, const char* key, double value) {
+  check.require(value >= 0, key, "must not be negative, got " + format_double(value));
+}
+
+void require_fraction(const ConfigCheck& check, const char* key, double value) {
+  check.require(value >= 0 && value <= 1, key, "must lie in [0, 1]");
+}
+
+void validate_controllers(const Config& c, const ConfigCheck& check) {
+  check.require(c.controllers.esc_step > 0 && c.controllers.esc_step < 1, "controllers.esc_step",
+                "must lie in (0, 1), got " + format_double(c.controllers.esc_step));
+  check.require(c.controllers.model_error >= 0 && c.controllers.model_error < 1, "controllers.model_error",
+                "must lie in [0, 1), got " + format_double(c.controllers.model_error));
+}
+
+// The methods that add a quadratic penalty λ·Σ Ω(θ − θ̄)² to PPO's loss.
+std::vector<MethodInfo> penalty_methods() {
+  return {
+      {.name = "ppo_ewc",
+       .display = "PPO+EWC",
+       .section = "ewc",
+       .meaning = "λ·Σ F(θ − θ*)², F the diagonal Fisher (paper Eq. 11-12)",
+       .strength = [](const Config& c) { return c.ewc.lambda; },
+       .regularizer = [](const RunSpec& s, const Config& c) -> std::unique_ptr<Regularizer> {
+         return std::make_unique<Ewc>(s.lambda, c.ewc);
+       },
+       .validate =
+           [](const Config& c, const ConfigCheck& check) {
+             require_strength(check, "ewc.lambda", c.ewc.lambda);
+             require_fraction(check, "ewc.online_decay", c.ewc.online_decay);
+           }},
+      {.name = "ppo_online_ewc",
+       .display = "PPO+online EWC",
+       .section = "online_ewc",
+       .meaning = "EWC with one running Fisher F ← γF + F_k",
+       .strength = [](const Config& c) { return c.online_ewc.lambda; },
+       .regularizer = [](const RunSpec& s, const Config& c) -> std::unique_ptr<Regularizer> {
+         EwcConfig online;
+         online.fisher = "online";
+         online.online_decay = c.online_ewc.decay;
+         online.regularize_critic = c.online_ewc.regularize_critic;
+         return std::make_unique<Ewc>(s.lambda, online);
+       },
+       .validate =
+           [](const Config& c, const ConfigCheck& check) {
+             require_strength(check, "online_ewc.lambda", c.online_ewc.lambda);
+             require_fraction(check, "online_ewc.decay", c.online_ewc.decay);
+           }},
+      {.name = "ppo_l2",
+       .display = "PPO+L2",
+       .section = "l2",
+       .meaning = "λ·Σ(θ − θ*)² toward the parameters after the latest task",
+       .strength = [](const Config& c) { return c.l2.lambda; },
+       .regularizer = [](const RunSpec& s, const Config& c) -> std::unique_ptr<Regularizer> {
+         return std::make_unique<L2>(s.lambda, c.l2);
+       },
+       .validate = [](const Config& c,
+                      const ConfigCheck& check) { require_strength(check, "l2.lambda", c.l2.lambda); }},
+      {.name = "ppo_l2_init",
+       .display = "PPO+L2-init",
+       .section = "l2_init",
+       .meaning = "λ·Σ(θ − θ₀)² toward the initial parameters, from the first task",
+       .strength = [](const Config& c) { return c.l2_init.lambda; },
+       .regularizer = [](const RunSpec& s, const Config& c) -> std::unique_ptr<Regularizer> {
+         return std::make_unique<L2Init>(s.lambda, c.l2_init);
+       },
+       .validate = [](const Config& c,
+                      const ConfigCheck& check) { require_strength(check, "l2_init.lambda", c.l2_init.lambda); }},
+      {.name = "ppo_mas",
+       .display = "PPO+MAS",
+       .section = "mas",
+       .meaning = "λ·Σ Ω(θ − θ*)², Ω = mean |∂(‖μ‖² + ‖log σ‖²)/∂θ|, summed over tasks",
+       .strength = [](const Config& c) { return c.mas.lambda; },
+       .regularizer = [](const RunSpec& s, const Config& c) -> std::unique_ptr<Regularizer> {
+         return std::make_unique<Mas>(s.lambda, c.mas);
+       },
+       .validate = [](const Config& c,
+                      const ConfigCheck& check) { require_strength(check, "mas.lambda", c.mas.lambda); }},
+      {.name = "ppo_si",
+       .display = "PPO+SI",
+       .section = "si",
+       .meaning = "λ·Σ Ω(θ − θ*)², Ω from the path integral −Σ g·Δθ of each task",
+       .strength = [](const Config& c) { return c.si.lambda; },
+       .regularizer = [](const RunSpec& s, const Config& c) -> std::unique_ptr<Regularizer> {
+         return std::make_unique<Si>(s.lambda, c.si);
+       },
+       .validate =
+           [](const Config& c, const ConfigCheck& check) {
+             require_strength(check, "si.lambda", c.si.lambda);
+             check.require(c.si.damping > 0, "si.damping", "must be positive, got " + format_double(c.si.damping));
+           }},
+  };
+}
+
+// PPO alone, the two methods that act on the gradient or the actor's outputs, the references
+// and the controllers.
+std::vector<MethodInfo> other_methods() {
+  return {
+      {.name = "ppo_bc",
+       .display = "PPO+BC",
+       .section = "bc",
+       .meaning = "λ·mean ‖μ(s) − μ*(s)‖² + ‖log σ − log σ*‖² on a memory minibatch of past states",
+       .strength = [](const Config& c) { return c.bc.lambda; },
+       .regularizer = [](const RunSpec& s, const Config& c) -> std::unique_ptr<Regularizer> {
+         return std::make_unique<BehaviourCloning>(s.lambda, c.bc, static_cast<std::uint64_t>(s.seed),
+                                                   c.ppo.batch_size);
+       },
+       .validate =
+           [](const Config& c, const ConfigCheck& check) {
+             require_strength(check, "bc.lambda", c.bc.lambda);
+             check.require(c.bc.memory_per_task >= 1, "bc.memory_per_task", "must be at least 1");
+           }},
+      {.name = "ppo_agem",
+       .display = "PPO+A-GEM",
+       .section = "agem",
+       .meaning = "PPO gradient projected not to raise the actor's loss on past transitions",
+       .regularizer = [](const RunSpec& s, const Config& c) -> std::unique_ptr<Regularizer> {
+         return std::make_unique<Agem>(c.agem, c.ppo, static_cast<std::uint64_t>(s.seed));
+       },
+       .validate =
+           [](const Config& c, const ConfigCheck& check) {
+             check.require(c.agem.memory_per_task >= 1, "agem.memory_per_task", "must be at least 1");
+           }},
+      {.name = "single_task",
+       .display = "single-task",
+       .meaning = "reference: a fresh PPO agent (same seed) trained on each task alone",
+       .kind = MethodKind::reference,
+       .strategy = single_task_reference,
+       .one_agent = false},
+      {.name = "multitask",
+       .display = "multitask",
+       .meaning = "reference: one PPO agent, K·N steps of rollouts over all regimes in turn",
+       .kind = MethodKind::reference,
+       .strategy = multitask_reference},
+      {.name = "design_point",
+       .display = "design point",
+       .section = "controllers",
+       .meaning = "controller: constant controls optimised for each regime's mean train conditions (open-cycle plant)",
+       .kind = MethodKind::controller,
+       .controller = run_controller,
+       .validate = validate_controllers},
+      {.name = "extremum_seeking",
+       .display = "extremum seeking",
+       .section = "controllers",
+       .meaning = "controller: perturb-and-observe on the measured reward, one control per sample (open-cycle plant)",
+       .kind = MethodKind::controller,
+       .controller = run_controller,
+       .validate = validate_controllers},
+      {.name = "model_based",
+       .display = "model-based",
+       .section = "controllers",
+       .meaning =
+           "controller: the optimum per sample of a plant model off by controllers.model_error (open-cycle plant)",
+       .kind = MethodKind::controller,
+       .controller = run_controller,
+       .validate = validate_controllers},
+  };
+}
+
+// The table, in the order of --help and of the report's columns.
+std::vector<MethodInfo> method_table() {
+  std::vector<MethodInfo> methods = {
+      {.name = "ppo", .display = "PPO", .meaning = "fine-tuning: PPO carried from task to task, nothing added"}};
+  for (auto group : {penalty_methods(), other_methods()}) {
+    methods.insert(methods.end(), std::make_move_iterator(group.begin()), std::make_move_iterator(group.end()));
+  }
+  return methods;
+}
+
+}  // namespace
+
+const std::vector<MethodInfo>& known_methods() {
+  static const std::vector<MethodInfo> methods = method_table();
+  return methods;
+}
+
+std::string known_method_names() {
+  std::string names;
+  for (const auto& m : known_methods()) names += (names.empty() ? "" : ", ") + m.name;
+  return names;
+}
+
+const MethodInfo& method_info(const std::string& name) {
+  for (const auto& m : known_methods()) {
+    if (m.name == name) return m;
+  }
+  throw InputError("unknown method '" + name + "' (" + known_method_names() + ")");
+}
+
+bool has_strength(const std::string& method) { return method_info(method).strength != nullptr; }
+
+double method_strength(const Config& config, const std::string& method) {
+  const MethodInfo& info = method_info(method);
+  return info.strength != nullptr ? info.strength(config) : 0.0;
+}
+
+std::unique_ptr<Regularizer> make_regularizer(const RunSpec& spec, const Config& config) {
+  const MethodInfo& info = method_info(spec.method);
+  return info.regularizer != nullptr ? info.regularizer(spec, config) : nullptr;
+}
+
+}  // namespace otec

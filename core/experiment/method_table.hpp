@@ -1,0 +1,60 @@
+#pragma once
+// The methods a run can use, one table entry each: its name in experiment.methods, --methods
+// and every CSV, what it adds to PPO, and how a run builds it — its strength λ, its
+// regularizer, the strategy its agent meets the tasks with, the checks of its config
+// section. Construction, defaults, validation, --help, the README's list and the tests all
+// read this table (docs/methods.md: adding a method).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/experiment/task_strategy.hpp"
+
+namespace otec {
+
+struct Config;
+struct RunSpec;
+class ConfigCheck;
+class Regularizer;
+
+enum class MethodKind {
+  learner,     // PPO with or without a continual-learning method, trained task after task
+  reference,   // single_task, multitask: bounds for the learners, with no forgetting of their own
+  controller,  // a classical controller of the open-cycle plant: no agent, nothing learned
+};
+
+struct MethodInfo {
+  std::string name{};     // as in the CSVs: ppo, ppo_ewc, ...
+  std::string display{};  // in tables: PPO, PPO+EWC, ...
+  std::string section{};  // the config section of its strength and parameters ("" for none)
+  std::string meaning{};  // one line, for --help and the README
+  MethodKind kind = MethodKind::learner;
+  // λ when experiment.lambda is empty; nullptr: no strength (the method runs once, at λ = 0).
+  double (*strength)(const Config&) = nullptr;
+  // Its regularizer at the run's λ; nullptr: PPO alone.
+  std::unique_ptr<Regularizer> (*regularizer)(const RunSpec&, const Config&) = nullptr;
+  // How its agent meets the tasks (learners and references).
+  TaskStrategyFactory strategy = sequential_tasks;
+  // Its run when it is a controller.
+  RunResult (*controller)(const Config&, const ExperimentData&, const RunSpec&,
+                          const std::vector<std::size_t>&) = nullptr;
+  // The range checks of its config section, run on every config whether or not it lists the method.
+  void (*validate)(const Config&, const ConfigCheck&) = nullptr;
+  // Whether one agent trains through every task (single_task: one per task), so the
+  // columns of the final agent (forgetting, Table IV's retention) mean something.
+  bool one_agent = true;
+};
+
+const std::vector<MethodInfo>& known_methods();
+// Throws InputError listing the known names when `name` is not one.
+const MethodInfo& method_info(const std::string& name);
+// "ppo, ppo_ewc, ..." for messages.
+std::string known_method_names();
+// Whether the method has a strength λ (PPO, A-GEM and the references run at λ = 0).
+bool has_strength(const std::string& method);
+// The strength λ of `method` when experiment.lambda is empty (0 for one without a strength).
+double method_strength(const Config& config, const std::string& method);
+// The regularizer a method needs, at the run's λ (nullptr for PPO alone).
+std::unique_ptr<Regularizer> make_regularizer(const RunSpec& spec, const Config& config);
+
+}  // namespace otec
