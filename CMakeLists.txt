@@ -17,7 +17,7 @@ endif()
 
 option(OTEC_NATIVE "Compile for this machine's CPU (-march=native); OFF: the portable build" ON)
 # The portable build: one instruction-set level and no FMA contraction by the compiler, so the
-# binary and its results are the same on every x86-64 machine of that level (README).
+# binary and its results are the same on every x86-64 machine of that level (docs/development.md).
 set(OTEC_PORTABLE_ARCH x86-64-v3 CACHE STRING "-march of the portable build (OTEC_NATIVE=OFF)")
 option(OTEC_WERROR "Treat compiler warnings as errors" OFF)
 option(OTEC_TESTS "Build the Catch2 test suite" ON)
@@ -94,8 +94,8 @@ else()
   find_package(Python3 COMPONENTS Interpreter Development.Module NumPy)
   find_package(pybind11 CONFIG QUIET)
   if(Python3_FOUND AND Python3_NumPy_FOUND AND pybind11_FOUND)
-    # A shared object needs position-independent code, which costs the trainer ≈ 5 % (README,
-    # Performance): the CLI, tests and benchmarks keep the first copy.
+    # A shared object needs position-independent code, which costs the trainer ≈ 5 % (docs/performance.md):
+    # the CLI, tests and benchmarks keep the first copy.
     otec_core_library(otec_core_pic)
     set_target_properties(otec_core_pic PROPERTIES POSITION_INDEPENDENT_CODE ON)
     add_subdirectory(app/python)

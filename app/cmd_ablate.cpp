@@ -5,9 +5,9 @@
 
 #include "app/command.hpp"
 #include "app/sweep_command.hpp"
-#include "core/experiment/method_table.hpp"
 #include "core/common/errors.hpp"
 #include "core/common/format.hpp"
+#include "core/experiment/method_table.hpp"
 #include "core/experiment/results_csv.hpp"
 #include "core/experiment/results_io.hpp"
 

@@ -1,8 +1,10 @@
-// `otec-crl config`: show the resolved config (every key, defaults included) or the key reference.
+// `otec-crl config`: show the resolved config (every key, defaults included), the key
+// reference or the method table.
 #include <iostream>
 
 #include "app/command.hpp"
 #include "core/experiment/config.hpp"
+#include "core/experiment/method_table.hpp"
 
 namespace otec::app {
 namespace {
@@ -10,12 +12,17 @@ namespace {
 struct ConfigOptions {
   std::string config;
   bool keys = false;
+  bool methods = false;
   std::vector<std::string> overrides;
 };
 
 int run_config(const ConfigOptions& options) {
   if (options.keys) {
     std::cout << config_keys_markdown();
+    return 0;
+  }
+  if (options.methods) {
+    std::cout << methods_markdown();
     return 0;
   }
   std::cout << resolved_config_yaml(load_config(options.config, options.overrides));
@@ -30,10 +37,17 @@ Command add_config_command(CLI::App& app) {
       app.add_subcommand("config", "Print the resolved config (every key, defaults filled) or the key reference");
   auto* config = sub->add_option("config", options->config, "experiment YAML file");
   auto* keys = sub->add_flag("--keys", options->keys, "print every key with its default and meaning (Markdown)");
+  auto* methods = sub->add_flag("--methods", options->methods,
+                                "print every method of the method table with its kind, section, default strength "
+                                "and meaning (Markdown)");
   config->excludes(keys);
+  config->excludes(methods);
+  keys->excludes(methods);
   add_set_option(*sub, options->overrides);
-  sub->callback([config, keys] {
-    if (config->count() == 0 && keys->count() == 0) throw CLI::RequiredError("config or --keys");
+  sub->callback([config, keys, methods] {
+    if (config->count() == 0 && keys->count() == 0 && methods->count() == 0) {
+      throw CLI::RequiredError("config, --keys or --methods");
+    }
   });
   return {sub, [options] { return run_config(*options); }};
 }

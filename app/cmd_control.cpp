@@ -10,7 +10,7 @@
 #include "core/common/csv.hpp"
 #include "core/common/csv_reader.hpp"
 #include "core/common/errors.hpp"
-#include "core/control/setpoints.hpp"
+#include "core/experiment/setpoints.hpp"
 
 namespace otec::app {
 namespace {

@@ -5,9 +5,9 @@
 #include <sstream>
 #include <thread>
 
-#include "core/experiment/method_table.hpp"
 #include "core/common/errors.hpp"
 #include "core/common/format.hpp"
+#include "core/experiment/method_table.hpp"
 
 namespace otec::app {
 namespace {

@@ -1,4 +1,4 @@
-# The continual-learning method family (DESIGN §8) on the paper's regimes: every method at its
+# The continual-learning method family (docs/methods.md) on the paper's regimes: every method at its
 # own swept default strength, both references, seeds 42–46. scripts/compare_methods.sh runs it
 # into results/methods/. Everything but the methods is configs/paper.yaml's; ppo_ewc runs at its
 # swept λ = 30 here (results/paper has it at the paper's 5000).

@@ -1,4 +1,4 @@
-# The non-stationary protocols (DESIGN §10) on the paper's regimes: PPO, PPO+EWC, PPO+L2 and
+# The non-stationary protocols (docs/experiments.md) on the paper's regimes: PPO, PPO+EWC, PPO+L2 and
 # PPO+SI at their swept default strengths, seeds 42–46. scripts/reproduce_nonstationary.sh runs
 # this file once per setting (experiment.protocol gradual | cyclic, cl.consolidate detected, each
 # with cl.lambda_schedule constant and shift, and the sequential protocol beside them) into

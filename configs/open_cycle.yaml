@@ -1,5 +1,5 @@
 # The paper's experiment (configs/paper.yaml: regimes, penalties α and β, PPO and PPO+EWC at
-# λ = 5000) on the physical open-cycle plant of DESIGN §9: kW from the window's SST and the
+# λ = 5000) on the physical open-cycle plant of docs/plant.md: kW from the window's SST and the
 # World Ocean Atlas's 1000 m temperature under it (data.cold_water's defaults), reward
 # P_net / 100 kW − α f − β p. scripts/reproduce_open_cycle.sh runs it into results/open_cycle/.
 name: open_cycle

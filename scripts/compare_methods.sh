@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The method family side by side (DESIGN §8): every method of configs/methods.yaml at its own
+# The method family side by side (docs/methods.md): every method of configs/methods.yaml at its own
 # swept default strength, the single-task and multitask references, seeds 42–46, on the paper's
 # regimes, into results/methods/ — the CSVs (continual_metrics.csv and task_metrics.csv with A,
 # forgetting and forward transfer against single_task), report.md with the methods table and

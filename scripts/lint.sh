@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The style and static checks, each failing the script on any finding: clang-format on every
 # C++ source, clang-tidy (.clang-tidy's checks) on app/ and core/ against build/'s compile
-# commands, shellcheck on the shell scripts, pyflakes on the Python files. .ci/run runs it.
+# commands, shellcheck on the shell scripts, pyflakes on the Python files, the include order
+# of core/'s folders and the links of README.md and docs/. .ci/run runs it.
 #   scripts/lint.sh            everything (installs the tools and builds build/ first when missing)
 #   scripts/lint.sh --fast     without clang-tidy (seconds)
 set -euo pipefail
@@ -23,6 +24,9 @@ shellcheck "${shell[@]}" || status=1
 mapfile -t python < <(git ls-files '*.py')
 echo "lint: pyflakes on ${#python[@]} Python files"
 pyflakes3 "${python[@]}" || status=1
+echo "lint: the include order of core/'s folders, and the documents' links"
+python3 scripts/check_layers.py || status=1
+python3 scripts/check_docs_links.py || status=1
 if [ "$fast" -eq 0 ]; then
   mapfile -t units < <(git ls-files 'app/*.cpp' 'core/*.cpp')
   echo "lint: clang-tidy on ${#units[@]} translation units"

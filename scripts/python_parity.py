@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The Python binding against the C++ trainer (DESIGN §11).
+"""The Python binding against the C++ trainer (docs/python.md).
 
 1. Every checkpoint under --checkpoints: its deterministic policy (otec_crl.load_checkpoint,
    numpy) stepped through otec_crl.make_env on each regime's eval split must give the mean

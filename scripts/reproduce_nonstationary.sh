@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The non-stationary protocols (DESIGN §10) on the paper's regimes, seeds 42–46: PPO, PPO+EWC,
+# The non-stationary protocols (docs/experiments.md) on the paper's regimes, seeds 42–46: PPO, PPO+EWC,
 # PPO+L2 and PPO+SI under the sequential protocol, under gradual shifts, over three cycles of the
 # task list, and with boundaries found by the Page–Hinkley detector (PPO has no regularizer, so
 # the detector changes nothing for it: its sequential runs stand for it), each at the methods'

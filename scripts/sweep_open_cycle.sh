@@ -4,7 +4,7 @@
 # seeds 42-46), the whole T1→T4 protocol. Criterion: the mean over regimes of PPO's net kW on
 # a regime's eval split right after training on it, as a share of the oracle's (plant.csv).
 # Writes results/open_cycle_sweep/sweep.csv (one row per setting: the share's mean, std and n
-# over seeds, per regime and overall, the final entropy) and sweep.md (the README's table).
+# over seeds, per regime and overall, the final entropy) and sweep.md (the table of docs/plant.md).
 #   scripts/sweep_open_cycle.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."

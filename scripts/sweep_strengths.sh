@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
-# The sweep that chose each method's default strength (DESIGN §8): `ablate --method M` over a
+# The sweep that chose each method's default strength (docs/methods.md): `ablate --method M` over a
 # λ grid on configs/paper.yaml with seeds 100-109 (never the reporting seeds 42-46), scored by
 # average performance A = mean over tasks of the normalized final reward
 # s = (R − R_random) / (R_oracle − R_random) after the last task. Writes
 # results/strengths/<method>/ (the ablate outputs but checkpoints), strengths.csv (method, lambda, A mean, std,
-# n, best) and strengths.md (the README's table).
+# n, best) and strengths.md (the table of docs/methods.md).
 #   scripts/sweep_strengths.sh [METHOD...]     default: every method with a strength
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -45,7 +45,7 @@ if(OTEC_PYTHON_MODULE)
   add_test(NAME python:parity_with_eval_and_the_cpp_env
            COMMAND ${OTEC_PYTHON_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/python_parity.py --build ${CMAKE_BINARY_DIR}
                    --checkpoints ${OTEC_PARITY_RUN}/checkpoints)
-  # The README's example on the same checkpoints (the committed results/paper's seed 42).
+  # docs/python.md's example on the same checkpoints (the committed results/paper's seed 42).
   add_test(NAME python:readme_example
            COMMAND ${OTEC_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_readme_example.py
                    ${OTEC_PARITY_RUN}/checkpoints)

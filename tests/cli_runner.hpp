@@ -25,7 +25,7 @@ CliResult interrupt_when(const std::string& args, const std::string& marker, con
 // (Catch2 checks, so call it inside a test case).
 void expect_input_error(const CliResult& r, const std::string& needle);
 
-// The result files train/ablate/merge write (DESIGN §7) and runs.csv, the run statuses.
+// The result files train/ablate/merge write (docs/commands.md) and runs.csv, the run statuses.
 inline constexpr const char* kResultFiles[] = {
     "config.resolved.yaml", "regimes.csv", "rewards.csv", "forgetting.csv",        "stability_plasticity.csv",
     "learning_curves.csv",  "summary.csv", "runs.csv",    "continual_metrics.csv", "task_metrics.csv"};

@@ -1,4 +1,4 @@
-// The continual-learning methods beside EWC (DESIGN §8): MAS's importance against a
+// The continual-learning methods beside EWC (docs/methods.md): MAS's importance against a
 // per-sample loop, SI's path integral against a hand-computed one, the penalty's gradient
 // against finite differences, λ = 0 ≡ PPO bit for bit, a huge λ holding the parameters at
 // their anchor, and the state a checkpoint keeps.

@@ -1,4 +1,4 @@
-// The non-stationary protocols from the command line (DESIGN §10): cyclic outputs and their
+// The non-stationary protocols from the command line (docs/experiments.md): cyclic outputs and their
 // shape, consolidation at intervals of N against known boundaries, the shift schedule at equal
 // distances against a constant λ, interrupt → --resume under each protocol, bad input.
 #include <catch2/catch.hpp>
@@ -218,7 +218,7 @@ TEST_CASE("configs/nonstationary.yaml reproduces committed settings of results/n
 
 TEST_CASE("shards of a non-stationary sweep merge to the unsharded bytes", "[cli][nonstationary][merge]") {
   TempDir dir;
-  // Cyclic with detected boundaries and the shift schedule: every file of DESIGN §10 at once.
+  // Cyclic with detected boundaries and the shift schedule: every file of docs/experiments.md at once.
   const std::string flags =
       " --methods ppo,ppo_ewc,ppo_si --seeds 1,2 --set experiment.protocol=cyclic --set experiment.cycles=2"
       " --set cl.consolidate=detected --set cl.lambda_schedule=shift --set cl.detector.threshold=3"

@@ -1,5 +1,5 @@
 // `otec-crl train` and `otec-crl eval` end to end on the smoke config: the files of
-// DESIGN §7, their schemas and sizes, determinism across thread counts, checkpoints.
+// docs/commands.md, their schemas and sizes, determinism across thread counts, checkpoints.
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
@@ -20,7 +20,7 @@ namespace {
 const std::string kSmoke = std::string(OTEC_SOURCE_DIR) + "/configs/smoke.yaml";
 }  // namespace
 
-TEST_CASE("train writes every file of DESIGN §7 with full matrices, the same bytes on 1 or 2 threads",
+TEST_CASE("train writes every file of docs/commands.md with full matrices, the same bytes on 1 or 2 threads",
           "[cli][train][determinism]") {
   TempDir dir;
   const std::string flags = " --methods ppo,ppo_ewc --lambda 0,50 --seeds 1,2 ";

@@ -4,6 +4,7 @@
 
 #include "core/common/errors.hpp"
 #include "core/experiment/config.hpp"
+#include "core/experiment/method_table.hpp"
 #include "tests/synthetic_netcdf.hpp"
 
 using namespace otec;
@@ -152,8 +153,17 @@ TEST_CASE("config: every bad input is one line naming file, line:column and key"
   }
 }
 
-TEST_CASE("README documents every config key with its default", "[config][docs]") {
-  std::ifstream in(std::string(OTEC_SOURCE_DIR) + "/README.md");
-  const std::string readme((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  CHECK(readme.find(config_keys_markdown()) != std::string::npos);
+namespace {
+std::string document(const std::string& name) {
+  std::ifstream in(std::string(OTEC_SOURCE_DIR) + "/docs/" + name);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+}  // namespace
+
+TEST_CASE("the documents carry every config key and every method as the code has them (scripts/update_docs_tables.sh)",
+          "[config][docs]") {
+  CHECK(document("configuration.md").find(config_keys_markdown()) != std::string::npos);
+  const std::string methods = document("methods.md");
+  CHECK(methods.find(methods_markdown()) != std::string::npos);
+  for (const MethodInfo& m : known_methods()) CHECK(methods.find("| `" + m.name + "` | ") != std::string::npos);
 }

@@ -1,4 +1,4 @@
-// Continual World's metrics (DESIGN §8) on hand-made runs: A, normalized forgetting, backward
+// Continual World's metrics (docs/methods.md) on hand-made runs: A, normalized forgetting, backward
 // transfer and forward transfer against the single-task reference, clipped and unclipped.
 #include <catch2/catch.hpp>
 #include <cmath>

@@ -1,4 +1,4 @@
-// The cold water from data (DESIGN §9): a 4-D TIME × depth × lat × lon field read at one depth
+// The cold water from data (docs/plant.md): a 4-D TIME × depth × lat × lon field read at one depth
 // by linear interpolation, mapped to the SST cells by month and nearest cell; windows without
 // deep water dropped and counted; the World Ocean Atlas's values at hand-picked cells.
 #include <netcdf.h>

@@ -1,4 +1,4 @@
-// Windows → features, the split, standardization, and the COADS regimes of DESIGN §2.
+// Windows → features, the split, standardization, and the COADS regimes of configs/paper.yaml.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
@@ -182,7 +182,8 @@ TEST_CASE("regimes that select nothing or too little fail naming the regime", "[
   }
 }
 
-TEST_CASE("COADS climatology: the paper regimes have DESIGN's μSST / σSST", "[features][regimes][coads]") {
+TEST_CASE("COADS climatology: the paper regimes have the μSST / σSST of the regimes table (docs/commands.md)",
+          "[features][regimes][coads]") {
   const Config config = load_config(std::string(OTEC_SOURCE_DIR) + "/configs/paper.yaml");
   REQUIRE(std::filesystem::exists(config.pipeline.data.sst.files));
   const auto regimes = build_regimes(config.pipeline);

@@ -1,4 +1,4 @@
-// The non-stationary protocols' parts (DESIGN §10): the training stream's gradual mixing and
+// The non-stationary protocols' parts (docs/experiments.md): the training stream's gradual mixing and
 // abrupt switches, the consolidation schedule's strengths, the change-point estimate, and
 // detection and cyclic metrics on hand-made runs.
 #include <catch2/catch.hpp>

@@ -1,4 +1,4 @@
-// The open-cycle plant of DESIGN §9: one operating point computed by hand, the invariants, the
+// The open-cycle plant of docs/plant.md: one operating point computed by hand, the invariants, the
 // sanity table, and the oracle's optimiser against a fine grid.
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -202,7 +202,7 @@ TEST_CASE("the first model's sanity table to 1 %", "[plant]") {
   };
   for (const Row& row : {Row{20, 61, 113, 0.43}, Row{24, 134, 233, 0.39}, Row{28, 242, 391, 0.35}}) {
     INFO("T_w = " << row.warm);
-    // As DESIGN computed it: the best point of a 41³ grid.
+    // The first-model column of docs/plant.md's table, computed as the best point of a 41³ grid.
     const PlantOptimum grid = grid_best(plant, row.warm, 4.5, {}, 41);
     const PlantState s = evaluate_plant(plant, row.warm, 4.5, grid.controls);
     CHECK(s.net_kw == Approx(row.net).epsilon(0.01));

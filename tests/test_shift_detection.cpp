@@ -1,4 +1,4 @@
-// The building blocks of the non-stationary protocols (DESIGN §10): the Page–Hinkley change
+// The building blocks of the non-stationary protocols (docs/experiments.md): the Page–Hinkley change
 // detector on hand-made series with known change points, and the 1-D Wasserstein distance on
 // hand-made distributions.
 #include <catch2/catch.hpp>

@@ -1,4 +1,4 @@
-# The Python module otec_crl (DESIGN §11): build/python/otec_crl/ holds the package and its
+# The Python module otec_crl (docs/python.md): build/python/otec_crl/ holds the package and its
 # extension, so `PYTHONPATH=build/python python3 -c "import otec_crl"` works from the build tree.
 pybind11_add_module(otec_crl_core MODULE NO_EXTRAS python_module.cpp)
 target_link_libraries(otec_crl_core PRIVATE otec_core_pic)

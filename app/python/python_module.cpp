@@ -1,4 +1,4 @@
-// The Python front-end's native part (`otec_crl._core`, DESIGN §11): the C++ environment,
+// The Python front-end's native part (`otec_crl._core`, docs/python.md): the C++ environment,
 // the regimes and the checkpoints, moved to numpy. The Gymnasium wrapper, the spaces and
 // the checkpoint's policy are Python (app/python/otec_crl/__init__.py); this file only
 // carries data across, as read-only views of the C++ arrays where their layout allows.
@@ -254,7 +254,7 @@ py::array_t<float> owned(const Eigen::VectorXf& values) {
 }
 
 // A checkpoint's fields as Python values; the layers are cut from `parameters` in Python,
-// by the layout the README documents.
+// by the layout docs/checkpoints.md documents.
 py::dict checkpoint_fields(const std::string& path) {
   const Checkpoint c = read_checkpoint(path);
   py::dict d;

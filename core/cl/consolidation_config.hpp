@@ -1,5 +1,5 @@
 #pragma once
-// `cl`: when a regularizer consolidates and how strongly (DESIGN §10). At known task
+// `cl`: when a regularizer consolidates and how strongly (docs/experiments.md). At known task
 // boundaries (the paper's protocol), when a change detector on the observed SST fires, or
 // every fixed number of env steps; at the configured strength, or scaled by how far the
 // regime moved.
@@ -12,7 +12,7 @@ namespace otec {
 
 // `cl.detector`: the Page–Hinkley test on the raw window-mean SST (°C) of the served samples. The
 // defaults found every boundary of the paper regimes with no false alarm, sequential and gradual,
-// on seed 100 (README, "Non-stationary protocols").
+// on seed 100 (docs/experiments.md, "Non-stationary protocols").
 struct DetectorConfig {
   double delta = 1.5;        // tolerated drift of the mean per sample, °C
   double threshold = 200.0;  // cumulative deviation that signals a change, °C

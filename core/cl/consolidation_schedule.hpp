@@ -1,5 +1,5 @@
 #pragma once
-// When a run's regularizer consolidates and at what strength (DESIGN §10, `cl`): at the known
+// When a run's regularizer consolidates and at what strength (docs/experiments.md, `cl`): at the known
 // task ends, when the Page–Hinkley test on the served samples' raw SST fires (at the end of
 // that rollout: PPO updates per rollout), or every `consolidate_every` env steps; at λ, or at
 // λ·W1/mean W1 (`lambda_schedule: shift`), W1 the Wasserstein distance between the ΔT̂ of the

@@ -1,5 +1,5 @@
 #pragma once
-// The sections of the continual-learning methods beside EWC (DESIGN §8), each with its
+// The sections of the continual-learning methods beside EWC (docs/methods.md), each with its
 // strength λ (used when experiment.lambda / --lambda is empty) and its own parameters. The
 // strengths are the best average performance A of scripts/sweep_strengths.sh (paper regimes,
 // seeds 100-109, never the reporting seeds 42-46).

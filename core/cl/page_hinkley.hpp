@@ -1,5 +1,5 @@
 #pragma once
-// The Page–Hinkley change detector (DESIGN §10, `consolidate: detected`): it watches a stream
+// The Page–Hinkley change detector (docs/experiments.md, `consolidate: detected`): it watches a stream
 // (the raw window-mean SST of the observed samples) and fires when its mean has moved, up or
 // down, by more than `delta` per step for long enough that the cumulative deviation exceeds
 // `threshold`. After firing it starts afresh, and it stays quiet for `min_gap` observations.

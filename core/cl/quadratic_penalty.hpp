@@ -1,5 +1,5 @@
 #pragma once
-// What L2, L2-init, MAS and SI share (DESIGN §8): the penalty λ·Σ_i Ω_i (θ_i − θ*_i)² (no ½)
+// What L2, L2-init, MAS and SI share (docs/methods.md): the penalty λ·Σ_i Ω_i (θ_i − θ*_i)² (no ½)
 // over the regularized parameters, whose gradient 2λ·Ω∘(θ − θ*) joins PPO's before the
 // clip. The methods differ only in how they set the importance Ω and the anchor θ*.
 #include <Eigen/Dense>

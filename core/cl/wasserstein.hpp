@@ -1,6 +1,6 @@
 #pragma once
 // The 1-D Wasserstein (earth mover's) distance between two samples' empirical distributions,
-// W1 = ∫ |F_a(x) − F_b(x)| dx (DESIGN §10, `lambda_schedule: shift`: how far apart two
+// W1 = ∫ |F_a(x) − F_b(x)| dx (docs/experiments.md, `lambda_schedule: shift`: how far apart two
 // regimes' ΔT̂ distributions are).
 #include <vector>
 

@@ -19,7 +19,7 @@ struct EnvConfig {
 inline void describe(ConfigVisitor& v, EnvConfig& c) {
   v.field({"plant",
            &c.plant,
-           "paper: Eq. 4's dimensionless power; open_cycle: kW of the physical plant (section plant, DESIGN §9)",
+           "paper: Eq. 4's dimensionless power; open_cycle: kW of the physical plant (section plant, docs/plant.md)",
            false,
            {"paper", "open_cycle"}});
   v.field({"action_map",

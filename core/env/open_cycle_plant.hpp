@@ -1,5 +1,5 @@
 #pragma once
-// The open-cycle (Claude) OTEC plant of DESIGN §9: warm surface water flashes to steam in a
+// The open-cycle (Claude) OTEC plant of docs/plant.md: warm surface water flashes to steam in a
 // vacuum chamber, the steam drives a low-pressure turbine and condenses on cold deep water
 // (direct contact), pumps lift both flows. Kilowatts and fresh water from the warm and cold
 // water temperatures and three controls.

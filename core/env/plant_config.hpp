@@ -1,5 +1,5 @@
 #pragma once
-// `plant`: the open-cycle (Claude) OTEC plant of DESIGN §9, used when env.plant is open_cycle.
+// `plant`: the open-cycle (Claude) OTEC plant of docs/plant.md, used when env.plant is open_cycle.
 // Defaults: a pilot plant of Keahole's 210 kW-gross class.
 #include <string>
 

@@ -1,5 +1,5 @@
 #pragma once
-// The open-cycle plant's per-sample references (DESIGN §9): the best controls over [0,1]³ by
+// The open-cycle plant's per-sample references (docs/plant.md): the best controls over [0,1]³ by
 // numerical optimisation (the oracle) and the mean reward of uniformly random controls by a
 // fixed quadrature. The normalized score s = (R − R_random)/(R_oracle − R_random) keeps its
 // meaning for the physical plant.

@@ -1,5 +1,5 @@
 #pragma once
-// The training stream of one run under experiment.protocol (DESIGN §10): the regimes' train
+// The training stream of one run under experiment.protocol (docs/experiments.md): the regimes' train
 // splits served one env step at a time, task after task. Abrupt protocols (sequential,
 // cyclic) switch regime at each task's first step and start its sequence over, as SB3's
 // env reset at every learn() does; `gradual` lets the next regime take over during the last

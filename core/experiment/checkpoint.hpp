@@ -1,5 +1,5 @@
 #pragma once
-// Checkpoints: one NetCDF-4 file per run and task (DESIGN §7), readable by ncdump and
+// Checkpoints: one NetCDF-4 file per run and task (docs/commands.md), readable by ncdump and
 // xarray: the flat parameter vector with the layer shapes as attributes, log σ, Adam's
 // moments and step, EWC's Fishers and anchors, the other methods' state vectors (cl_<name>:
 // importance, anchor, SI's path integral and start), per-regime standardization, the random
@@ -47,7 +47,7 @@ struct Checkpoint {
   std::vector<CurvePoint> curve;
   std::vector<UpdateRecord> updates;  // train_stats.csv's rows so far (variables update_*)
   long run_steps = 0, last_eval = 0;
-  std::string protocol_state;  // the training stream and the consolidation schedule (DESIGN §10)
+  std::string protocol_state;  // the training stream and the consolidation schedule (docs/experiments.md)
 };
 
 // "<method>_l<λ>_s<seed>", the run's checkpoint directory name.

@@ -35,7 +35,7 @@ struct Config {
   ConsolidationConfig cl;
   ControllerConfig controllers;
   ExperimentConfig experiment;
-  // Whether anything of DESIGN §10 departs from the paper's protocol: then the stream's
+  // Whether anything of docs/experiments.md departs from the paper's protocol: then the stream's
   // outputs (online reward, consolidations) are written too.
   bool nonstationary() const {
     return experiment.protocol != "sequential" || !cl.at_boundaries() || cl.shift_schedule();
@@ -59,7 +59,7 @@ void validate_config(const Config& config, const ConfigMarks& marks);
 
 std::string resolved_config_yaml(Config config);
 
-// Every key with its default and meaning, as a Markdown table (the README's reference).
+// Every key with its default and meaning, as a Markdown table (docs/configuration.md).
 std::string config_keys_markdown();
 
 }  // namespace otec

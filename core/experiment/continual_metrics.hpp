@@ -1,6 +1,6 @@
 #pragma once
 // Continual World's metrics on normalized scores s(R) = (R − R_random)/(R_oracle − R_random)
-// (DESIGN §8), beside Part I's: average performance, normalized forgetting, backward transfer
+// (docs/methods.md), beside Part I's: average performance, normalized forgetting, backward transfer
 // and forward transfer against the single-task reference of the same seed.
 #include <string>
 #include <vector>

@@ -6,7 +6,7 @@
 
 namespace otec {
 
-// `experiment`: the protocol (paper §4.3–4.6; DESIGN §10) and the run matrix
+// `experiment`: the protocol (paper §4.3–4.6; docs/experiments.md) and the run matrix
 // methods × λ × seeds (PPO runs once per seed; λ applies to the regularized methods).
 struct ExperimentConfig {
   std::string protocol = "sequential";            // sequential | gradual | cyclic

@@ -212,6 +212,22 @@ double method_strength(const Config& config, const std::string& method) {
   return info.strength != nullptr ? info.strength(config) : 0.0;
 }
 
+std::string methods_markdown() {
+  const Config defaults;
+  std::string out = "| method | kind | section | default λ | what it is |\n|---|---|---|---|---|\n";
+  for (const MethodInfo& m : known_methods()) {
+    const char* kind = m.kind == MethodKind::learner     ? "learner"
+                       : m.kind == MethodKind::reference ? "reference"
+                                                         : "controller";
+    const std::string section = m.section.empty() ? "—" : "`" + m.section + "`";
+    const std::string strength = m.strength != nullptr ? format_double(m.strength(defaults)) : "—";
+    std::string meaning;
+    for (char c : m.meaning) meaning += c == '|' ? std::string("\\|") : std::string(1, c);  // a cell holds no bare |
+    out += "| `" + m.name + "` | " + kind + " | " + section + " | " + strength + " | " + meaning + " |\n";
+  }
+  return out;
+}
+
 std::unique_ptr<Regularizer> make_regularizer(const RunSpec& spec, const Config& config) {
   const MethodInfo& info = method_info(spec.method);
   return info.regularizer != nullptr ? info.regularizer(spec, config) : nullptr;

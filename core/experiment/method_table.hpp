@@ -2,7 +2,7 @@
 // The methods a run can use, one table entry each: its name in experiment.methods, --methods
 // and every CSV, what it adds to PPO, and how a run builds it — its strength λ, its
 // regularizer, the strategy its agent meets the tasks with, the checks of its config
-// section. Construction, defaults, validation, --help, the README's list and the tests all
+// section. Construction, defaults, validation, --help, the list in docs/methods.md and the tests all
 // read this table (docs/methods.md: adding a method).
 #include <memory>
 #include <string>
@@ -27,7 +27,7 @@ struct MethodInfo {
   std::string name{};     // as in the CSVs: ppo, ppo_ewc, ...
   std::string display{};  // in tables: PPO, PPO+EWC, ...
   std::string section{};  // the config section of its strength and parameters ("" for none)
-  std::string meaning{};  // one line, for --help and the README
+  std::string meaning{};  // one line, for --help and docs/methods.md
   MethodKind kind = MethodKind::learner;
   // λ when experiment.lambda is empty; nullptr: no strength (the method runs once, at λ = 0).
   double (*strength)(const Config&) = nullptr;
@@ -54,6 +54,8 @@ std::string known_method_names();
 bool has_strength(const std::string& method);
 // The strength λ of `method` when experiment.lambda is empty (0 for one without a strength).
 double method_strength(const Config& config, const std::string& method);
+// The table as Markdown: name, kind, config section, default strength, meaning (docs/methods.md).
+std::string methods_markdown();
 // The regularizer a method needs, at the run's λ (nullptr for PPO alone).
 std::unique_ptr<Regularizer> make_regularizer(const RunSpec& spec, const Config& config);
 

@@ -26,7 +26,7 @@ struct Summary {
 };
 Summary summarize(const std::vector<double>& values);
 
-// A percentile-bootstrap interval of the mean over seeds (DESIGN §8): `resamples` resamples
+// A percentile-bootstrap interval of the mean over seeds (docs/methods.md): `resamples` resamples
 // of the values with replacement, drawn from a fixed seed so the same values always give the
 // same interval, and the (1 − level)/2 and (1 + level)/2 quantiles of their means (linear
 // interpolation between order statistics, numpy's default). NaN bounds for no values.

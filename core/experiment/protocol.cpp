@@ -285,7 +285,7 @@ RunResult run_protocol(const Config& config, const ExperimentData& data, const R
           result.curve.push_back({j, result.run_steps, evaluate_all(agent, data, config.env)});
           result.last_eval = result.run_steps;
         }
-        if (schedule && !boundaries && schedule->due(result.run_steps)) {
+        if (schedule && regularizer != nullptr && !boundaries && schedule->due(result.run_steps)) {
           consolidate(agent);
           regularizer->start_task({agent.network(), agent.parameters()});
         }

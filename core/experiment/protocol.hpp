@@ -28,7 +28,7 @@ struct ExperimentData {
   // Per regime and train sample, the oracle's and random controls' reward: the online
   // regret's references (only for Config::nonstationary(); else empty).
   std::vector<std::vector<double>> sample_oracle, sample_random;
-  // What the outputs need of the protocol (DESIGN §10).
+  // What the outputs need of the protocol (docs/experiments.md).
   struct Protocol {
     bool nonstationary = false;  // Config::nonstationary(): the stream's CSVs are written too
     int passes = 1;              // experiment.cycles under `cyclic`: the outputs carry a cycle column
@@ -73,7 +73,7 @@ std::array<double, kUpdateQuantities> update_quantities(const UpdateRecord& reco
 UpdateRecord update_record(std::size_t task, long step, const std::array<double, kUpdateQuantities>& values);
 extern const char* const kUpdateQuantityNames[kUpdateQuantities];
 
-// The online reward over the whole training stream (DESIGN §10): sums over every env step
+// The online reward over the whole training stream (docs/experiments.md): sums over every env step
 // served, beside the oracle's and random controls' rewards on the same samples.
 struct StreamTotals {
   long steps = 0;

@@ -314,7 +314,7 @@ std::string table8(const ResultSet& set) {
     t.add_row(row);
   }
   const std::string note = missing_reference_note(set.runs);
-  return "### Methods — Continual World's metrics beside stability and plasticity (DESIGN §8)\n\n"
+  return "### Methods — Continual World's metrics beside stability and plasticity (docs/methods.md)\n\n"
          "Mean over seeds [90 % percentile-bootstrap interval, " +
          std::to_string(kBootstrapResamples) +
          " resamples]; p: two-sided Welch t-test against PPO. A = mean over tasks of the normalized score s(R) = "
@@ -328,7 +328,7 @@ std::string table8(const ResultSet& set) {
 }
 
 std::string table9(const ResultSet& set) {
-  std::string head = "### Plant — the open-cycle plant's output in kW and m³/day (DESIGN §9)\n\n";
+  std::string head = "### Plant — the open-cycle plant's output in kW and m³/day (docs/plant.md)\n\n";
   if (set.reference.oracle_net_kw.empty()) {
     return head + "Not the open-cycle plant (env.plant: paper): Eq. 4's power is dimensionless.\n";
   }
@@ -393,7 +393,7 @@ std::string protocol_sentence(const Config& c) {
 // Longer than readability-function-size's 80 lines, listed: the stream table's rows and notes for every protocol.
 // NOLINTNEXTLINE(readability-function-size)
 std::string table10(const ResultSet& set) {
-  std::string out = "### Stream — the non-stationary protocol (DESIGN §10)\n\n";
+  std::string out = "### Stream — the non-stationary protocol (docs/experiments.md)\n\n";
   if (!set.reference.protocol.nonstationary) {
     return out + "The paper's protocol: known abrupt boundaries, consolidation at each, a constant λ.\n";
   }

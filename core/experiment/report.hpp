@@ -2,7 +2,7 @@
 // report.md: Tables III–VII of the paper in its layout, our mean ± std (n seeds) from the
 // CSVs beside the published values, with the oracle and normalized score for each reward,
 // Welch's t-test p for PPO vs PPO+EWC and the forgetting reduction in percent (§5.4); then
-// the methods table (DESIGN §8) with bootstrap intervals and Welch's p against PPO.
+// the methods table (docs/methods.md) with bootstrap intervals and Welch's p against PPO.
 #include <optional>
 #include <string>
 

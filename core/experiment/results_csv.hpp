@@ -1,5 +1,5 @@
 #pragma once
-// The tidy CSVs of DESIGN §7, one row per observation, from the runs' results.
+// The tidy CSVs of docs/commands.md, one row per observation, from the runs' results.
 #include <string>
 #include <vector>
 
@@ -14,7 +14,7 @@ std::string learning_curves_csv(const std::vector<RunResult>& runs, const Experi
 // train_stats.csv: one row per PPO update of each run (method, lambda, seed, task, step and the
 // kUpdateQuantityNames columns; explained_variance blank where the returns did not vary).
 std::string train_stats_csv(const std::vector<RunResult>& runs, const ExperimentData& data);
-// Continual World's metrics (DESIGN §8), per run: method, lambda, seed, A,
+// Continual World's metrics (docs/methods.md), per run: method, lambda, seed, A,
 // mean_forgetting_normalized, backward_transfer, mean_forward_transfer, mean_auc_diff, reference.
 std::string continual_metrics_csv(const std::vector<RunResult>& runs, const ExperimentData& data);
 // The same per task of each sequential run: normalized forgetting, the AUCs (raw and clipped)
@@ -24,7 +24,7 @@ std::string task_metrics_csv(const std::vector<RunResult>& runs, const Experimen
 // method × λ × metric (× trained_through × task); a metric defined for no seed has no row.
 std::string summary_csv(const std::vector<RunResult>& runs, const ExperimentData& data, double sp_alpha);
 
-// The non-stationary protocols' files (DESIGN §10), written when Config::nonstationary():
+// The non-stationary protocols' files (docs/experiments.md), written when Config::nonstationary():
 // online_metrics.csv: per run the online reward over the training stream (mean per step and
 // 1 − normalized regret against the oracle of the samples served) with the sums behind them;
 std::string online_metrics_csv(const std::vector<RunResult>& runs);

@@ -39,7 +39,7 @@ ResultSet load_results(const std::filesystem::path& dir);
 // The runs that finished every task (failed and interrupted ones left out), in order.
 std::vector<RunResult> complete_runs(const std::vector<RunResult>& runs);
 
-// The CSVs of DESIGN §7 (all but checkpoints) from the complete runs, and runs.csv with the
+// The CSVs of docs/commands.md (all but checkpoints) from the complete runs, and runs.csv with the
 // status of every run, each written atomically into `out`.
 void write_result_files(const std::filesystem::path& out, const std::string& config_yaml,
                         const std::string& regimes_text, const std::vector<RunResult>& runs, const ExperimentData& data,

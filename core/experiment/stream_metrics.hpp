@@ -1,5 +1,5 @@
 #pragma once
-// What the non-stationary protocols measure beyond R (DESIGN §10): how a detector's
+// What the non-stationary protocols measure beyond R (docs/experiments.md): how a detector's
 // consolidations line up with the true task boundaries, and under `cyclic` what each task
 // lost between its visits and how long it took to get it back.
 #include <limits>

@@ -1,5 +1,5 @@
 #pragma once
-// PPO as Stable-Baselines3 1.7 runs it (DESIGN §4): rollouts of n_steps with the unclipped
+// PPO as Stable-Baselines3 1.7 runs it (docs/ppo.md): rollouts of n_steps with the unclipped
 // action stored and the truncation bootstrap r += γ·V(s_T), GAE, then n_epochs of shuffled
 // minibatches: loss, regularizer gradient, global-norm clip, Adam. One agent is one run:
 // single-threaded and bit-reproducible from its seed.

@@ -1,5 +1,5 @@
 #pragma once
-// The cold water under the SST cells (DESIGN §9): for every cell of a regime's SST box, that
+// The cold water under the SST cells (docs/plant.md): for every cell of a regime's SST box, that
 // month's deep-water temperature at the nearest cell of the deep-water grid (a monthly
 // climatology such as the World Ocean Atlas, read at data.cold_water.depth).
 #include <vector>

@@ -49,7 +49,7 @@ struct RegimeConfig {
   RewardConfig reward;
 };
 
-// The four COADS regimes of DESIGN §2 (the defaults of `regimes:`).
+// The four COADS regimes of configs/paper.yaml (the defaults of `regimes:`).
 std::vector<RegimeConfig> default_regimes();
 
 void describe(ConfigVisitor& v, WindowConfig& c);

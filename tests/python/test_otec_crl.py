@@ -207,7 +207,7 @@ class Parity(unittest.TestCase):
             self.assertLess(abs(env.mean_reward(c.policy(arrays["observations"])) - float(row["avg_reward"])), 1e-6)
 
     def test_the_layout_matters_row_major_weights_miss_eval(self):
-        # A check that the parity can fail: the reading the README warns against.
+        # A check that the parity can fail: the reading docs/checkpoints.md warns against.
         c = otec_crl.load_checkpoint(CHECKPOINT)
         arrays = PAPER_EXPERIMENT.regimes()["T2"]["eval"]
         env = PAPER_EXPERIMENT.make_env("T2", "eval")
@@ -289,7 +289,7 @@ class Checkpoints(unittest.TestCase):
             self.assertEqual(nc.critic_offset, c.critic_offset)
             self.assertEqual(nc.config_yaml, c.config)
             np.testing.assert_array_equal(nc["standardization_mean"][:].data[1], c.standardization[1]["mean"])
-            # The README's reading: per layer "out x in", weight column-major then bias.
+            # The reading of docs/checkpoints.md: per layer "out x in", weight column-major then bias.
             offset = 0
             for (weight, bias), shape in zip(c.actor, nc.actor_layers.split(",")):
                 rows, cols = (int(v) for v in shape.split("x"))

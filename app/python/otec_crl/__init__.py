@@ -1,5 +1,5 @@
 """otec-crl in Python: the OTEC environment with the Gymnasium API, the thermal regimes as
-numpy arrays, and checkpoints with their policy (DESIGN §11).
+numpy arrays, and checkpoints with their policy (docs/python.md).
 
     import otec_crl
     env = otec_crl.make_env("configs/paper.yaml", "T2", split="eval")
@@ -215,7 +215,7 @@ class Checkpoint:
     """A checkpoint (after_<task>.nc) with the actor as numpy arrays and its policy.
 
     actor / critic: lists of (weight (out, in), bias (out,)) float32 per layer, cut from the
-    flat `parameters` by the README's layout; log_std (3,); standardization: per regime
+    flat `parameters` by the layout of docs/checkpoints.md; log_std (3,); standardization: per regime
     (the names in `regimes`) mean and std of the four features; config: the run's resolved
     YAML, as stored.
     """

@@ -1,4 +1,4 @@
-#include "core/control/setpoints.hpp"
+#include "core/experiment/setpoints.hpp"
 
 #include <algorithm>
 #include <cmath>
