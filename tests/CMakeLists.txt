@@ -25,6 +25,17 @@ else()
   set_tests_properties(paper:committed_results PROPERTIES LABELS paper SKIP_RETURN_CODE 77)
 endif()
 
+# The documents against the code and the committed results: the results tables recomputed from
+# results/*.csv, every relative link and anchor, the include order of core/'s folders.
+find_package(Python3 COMPONENTS Interpreter QUIET)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME docs:tables_match_the_committed_csvs COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/check_doc_numbers.py)
+  add_test(NAME docs:links_resolve COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/check_docs_links.py)
+  add_test(NAME docs:include_order_of_the_folders COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/check_layers.py)
+  set_tests_properties(docs:tables_match_the_committed_csvs docs:links_resolve docs:include_order_of_the_folders
+                       PROPERTIES LABELS docs)
+endif()
+
 # scripts/slurm_sweep.sh on a real single-node Slurm that the test starts and stops itself
 # (label `slurm`); exit 77, shown by ctest as skipped, when Slurm is not installed.
 add_test(NAME slurm:sweep_on_a_real_cluster
