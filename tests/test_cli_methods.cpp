@@ -169,6 +169,17 @@ TEST_CASE("single_task's row for task k is a fresh one-task run on T_k", "[cli][
     CHECK(!ref_rewards.empty());
     CHECK(st_rewards == ref_rewards);
   }
+  // No agent trained through every task, so summary.csv has no forgetting or S/P rows for it.
+  std::set<std::string> metrics;
+  for (const auto& row : lines(slurp(dir.path() / "st/summary.csv"))) {
+    if (row.rfind("single_task,0,", 0) == 0) metrics.insert(row.substr(14, row.find(',', 14) - 14));
+  }
+  CHECK(metrics.count("A") == 1);
+  CHECK(metrics.count("avg_reward") == 1);
+  for (const char* absent : {"forgetting", "mean_forgetting", "S", "P", "J_SP", "avg_final"}) {
+    INFO(absent);
+    CHECK(metrics.count(absent) == 0);
+  }
 }
 
 TEST_CASE("multitask trains K·N steps in rollouts over every regime in turn", "[cli][methods][multitask]") {

@@ -274,21 +274,25 @@ std::string summary_csv(const std::vector<RunResult>& runs, const ExperimentData
         add(first, "normalized", j, through, data.regimes[k].config.name, normalized);
       }
     }
-    std::vector<RunMetrics> metrics;
-    metrics.reserve(group.size());
-    for (const RunResult* run : group) metrics.push_back(compute_metrics(run->rewards, run->tasks, sp_alpha));
-    for (std::size_t j = 0; j < metrics.front().forgetting.size(); ++j) {
-      const auto values = per_item(metrics, [&](const RunMetrics& m) { return m.forgetting[j]; });
-      add(first, "forgetting", j, "", data.regimes[first.tasks[j]].config.name, values);
-    }
-    const std::pair<const char*, double RunMetrics::*> scalars[] = {{"S", &RunMetrics::stability},
-                                                                    {"P", &RunMetrics::plasticity},
-                                                                    {"J_SP", &RunMetrics::j_sp},
-                                                                    {"avg_final", &RunMetrics::avg_final},
-                                                                    {"mean_forgetting", &RunMetrics::mean_forgetting}};
-    for (const auto& scalar : scalars) {
-      const auto member = scalar.second;  // a named copy: lambdas may not capture structured bindings in clang 14
-      add(first, scalar.first, none, "", "", per_item(metrics, [member](const RunMetrics& m) { return m.*member; }));
+    // Forgetting and S, P, J_SP follow one agent through every task: single_task has none.
+    if (method_info(first.spec.method).one_agent) {
+      std::vector<RunMetrics> metrics;
+      metrics.reserve(group.size());
+      for (const RunResult* run : group) metrics.push_back(compute_metrics(run->rewards, run->tasks, sp_alpha));
+      for (std::size_t j = 0; j < metrics.front().forgetting.size(); ++j) {
+        const auto values = per_item(metrics, [&](const RunMetrics& m) { return m.forgetting[j]; });
+        add(first, "forgetting", j, "", data.regimes[first.tasks[j]].config.name, values);
+      }
+      const std::pair<const char*, double RunMetrics::*> scalars[] = {
+          {"S", &RunMetrics::stability},
+          {"P", &RunMetrics::plasticity},
+          {"J_SP", &RunMetrics::j_sp},
+          {"avg_final", &RunMetrics::avg_final},
+          {"mean_forgetting", &RunMetrics::mean_forgetting}};
+      for (const auto& scalar : scalars) {
+        const auto member = scalar.second;  // a named copy: lambdas may not capture structured bindings in clang 14
+        add(first, scalar.first, none, "", "", per_item(metrics, [member](const RunMetrics& m) { return m.*member; }));
+      }
     }
     std::vector<ContinualMetrics> continual;
     continual.reserve(group.size());
