@@ -27,9 +27,19 @@ CheckpointStaging::CheckpointStaging(fs::path out, bool resume)
 }
 
 CheckpointStaging::~CheckpointStaging() {
-  if (committed_) return;
+  if (committed_ || checkpoint_count() > 0) return;  // what a failed command finished is kept for --resume
   std::error_code ignored;
   fs::remove_all(staging_, ignored);
+}
+
+std::size_t CheckpointStaging::checkpoint_count() const {
+  std::size_t count = 0;
+  std::error_code ec;
+  for (auto it = fs::recursive_directory_iterator(staging_, ec); !ec && it != fs::recursive_directory_iterator();
+       it.increment(ec)) {
+    count += it->is_regular_file(ec) && it->path().extension() == ".nc" ? 1 : 0;
+  }
+  return count;
 }
 
 void CheckpointStaging::commit() {

@@ -258,10 +258,17 @@ SweepOutcome run_sweep_command(const SweepOptions& options, const std::string& d
     progress.task_done(t);
   };
   const auto start = std::chrono::steady_clock::now();
-  outcome.runs = run_sweep(config, data, specs, outcome.tasks, threads, observer, &resume);
-  outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  write_result_files(out, config_yaml, regimes_csv(data), outcome.runs, data, config.experiment.sp_alpha);
-  staging.commit();
+  try {
+    outcome.runs = run_sweep(config, data, specs, outcome.tasks, threads, observer, &resume);
+    outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    write_result_files(out, config_yaml, regimes_csv(data), outcome.runs, data, config.experiment.sp_alpha);
+    staging.commit();
+  } catch (const RunError& e) {
+    // A write that failed (a full disk, a quota, a read-only remount): what finished is kept.
+    const std::size_t kept = staging.checkpoint_count();
+    throw RunError(std::string(e.what()) + "; " + std::to_string(kept) + " finished task checkpoint(s) are kept in " +
+                   staging.directory().string() + ": fix the cause and rerun the same command with --resume");
+  }
   if (const std::string note = missing_reference_note(complete_runs(outcome.runs)); !note.empty()) {
     spdlog::info("{}", note);
   }

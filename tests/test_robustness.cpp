@@ -142,6 +142,75 @@ TEST_CASE("output that cannot be written: status 1 naming the path, earlier resu
   CHECK(unwritable.err.find("/proc/otec-crl-results") != std::string::npos);
 }
 
+namespace {
+
+// A tmpfs of `size` mounted on `dir` for the life of the object (needs root: CI runs as root).
+class SmallDisk {
+ public:
+  SmallDisk(const std::string& dir, const std::string& size) : dir_(dir) {
+    fs::create_directories(dir_);
+    mounted_ = run_shell("mount -t tmpfs -o size=" + size + " otec-crl-test " + dir_).status == 0;
+  }
+  ~SmallDisk() {
+    if (mounted_) run_shell("umount " + dir_);
+  }
+  SmallDisk(const SmallDisk&) = delete;
+  SmallDisk& operator=(const SmallDisk&) = delete;
+  bool mounted() const { return mounted_; }
+  bool grow(const std::string& size) const {
+    return run_shell("mount -o remount,size=" + size + " " + dir_).status == 0;
+  }
+
+ private:
+  std::string dir_;
+  bool mounted_ = false;
+};
+
+}  // namespace
+
+TEST_CASE("a full disk keeps the finished checkpoints, and --resume then completes to the uninterrupted bytes",
+          "[robustness][disk]") {
+  TempDir dir;
+  const std::string flags = " --methods ppo,ppo_ewc --seeds 1,2 --threads 2";
+  REQUIRE(run_cli("-q train " + kSmoke + flags + " --out " + dir.file("whole")).status == 0);
+  const SmallDisk disk(dir.file("disk"), "700k");  // room for about 9 of the 16 checkpoints
+  if (!disk.mounted()) {
+    WARN("cannot mount a tmpfs (not root): the full-disk test needs root, as CI runs it");
+    return;
+  }
+  const std::string out = dir.file("disk") + "/out";
+  const auto full = run_cli("-q train " + kSmoke + flags + " --out " + out);
+  CHECK(full.status == 1);
+  REQUIRE(full.err_lines().size() == 1);
+  CHECK(full.err.find("otec-crl: error: cannot write " + out + "/.checkpoints.partial/") != std::string::npos);
+  CHECK(full.err.find("No space left on device") != std::string::npos);
+  CHECK(full.err.find("rerun the same command with --resume") != std::string::npos);
+  // What finished is there, whole (each one reads), and nothing else: no temporary file.
+  std::size_t kept = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(out)) {
+    if (!entry.is_regular_file()) continue;
+    INFO(entry.path().string());
+    CHECK(entry.path().extension() == ".nc");
+    CHECK(entry.path().parent_path().parent_path().filename() == ".checkpoints.partial");
+    ++kept;
+  }
+  CHECK(kept >= 2);
+  CHECK(kept < 16);
+  CHECK(full.err.find(std::to_string(kept) + " finished task checkpoint(s) are kept") != std::string::npos);
+  const auto ev = run_cli("-q eval --all --checkpoints " + out + "/.checkpoints.partial --out " + dir.file("ev"));
+  CHECK(ev.status == 0);  // every kept checkpoint reads: one R row per regime each
+  CHECK(lines(slurp(dir.path() / "ev/rewards.csv")).size() == 1 + 4 * kept);
+
+  REQUIRE(disk.grow("32m"));
+  const auto resumed = run_cli("-q train " + kSmoke + flags + " --out " + out + " --resume");
+  INFO(resumed.err);
+  REQUIRE(resumed.status == 0);
+  for (const char* file : otec::test::kResultFiles) {
+    INFO(file);
+    CHECK(slurp(fs::path(out) / file) == slurp(dir.path() / "whole" / file));
+  }
+}
+
 TEST_CASE("bad command lines: status 2 and one line each", "[robustness][cli][errors]") {
   TempDir dir;
   const std::pair<std::string, std::string> cases[] = {
