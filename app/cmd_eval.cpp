@@ -32,7 +32,7 @@ int run_eval(const EvalOptions& options) {
   const std::filesystem::path out = options.out.empty()
                                         ? std::filesystem::path(options.checkpoints).parent_path() / "eval"
                                         : std::filesystem::path(options.out);
-  prepare_output_directory(out, options.force);
+  const OutputLock lock = prepare_output_directory(out, options.force);
   const ExperimentData data = prepare_experiment(config);
 
   // Checkpoints of a cyclic run name their cycle, as train's CSVs do.

@@ -31,7 +31,7 @@ int run_merge(const MergeOptions& options) {
     shards.push_back(load_results(dir));
   }
   const MergedResults merged = merge_results(std::move(shards));
-  prepare_output_directory(options.out, options.force);
+  const OutputLock lock = prepare_output_directory(options.out, options.force);
   const ResultSet& r = merged.results;
   write_result_files(options.out, r.config_yaml, r.regimes_text, r.runs, r.reference, r.config.experiment.sp_alpha);
   copy_checkpoints(merged, options.out);

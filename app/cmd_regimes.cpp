@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "app/command.hpp"
+#include "app/output_lock.hpp"
 #include "core/common/atomic_file.hpp"
 #include "core/common/errors.hpp"
 #include "core/experiment/config.hpp"
@@ -34,6 +35,7 @@ int run_regimes(const RegimesOptions& options) {
             << regimes_table(data);
   if (!options.out.empty()) {
     ensure_directory(options.out);
+    const OutputLock lock(options.out);  // regimes.csv may sit in a train directory being written
     const auto path = std::filesystem::path(options.out) / "regimes.csv";
     write_file_atomically(path, regimes_csv(data));
     spdlog::info("wrote {}", path.string());

@@ -230,7 +230,7 @@ SweepOutcome run_sweep_command(const SweepOptions& options, const std::string& d
                        " differs from this command's config and flags; resume with the same ones");
     }
   }
-  prepare_output_directory(out, options.force || options.resume);
+  const OutputLock lock = prepare_output_directory(out, options.force || options.resume);
 
   outcome.data = prepare_experiment(config);
   const ExperimentData& data = outcome.data;

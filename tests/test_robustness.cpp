@@ -211,6 +211,34 @@ TEST_CASE("a full disk keeps the finished checkpoints, and --resume then complet
   }
 }
 
+TEST_CASE("one writer per output directory: a second is refused with the first's PID, SIGKILL leaves no lock",
+          "[robustness][lock]") {
+  TempDir dir;
+  const std::string out = dir.file("o"), paper = std::string(OTEC_SOURCE_DIR) + "/configs/paper.yaml";
+  // The first writer holds the lock from before its staging area exists until it ends.
+  const std::string script = kBin + " -q train " + paper + " --methods ppo --seeds 42 --out " + out +
+                             " >/dev/null 2>&1 & first=$!\n"
+                             "for i in $(seq 600); do [ -d " +
+                             out +
+                             "/.checkpoints.partial ] && break; sleep 0.1; done\n"
+                             "echo first=$first\n" +
+                             kBin + " -q train " + kSmoke + " --seeds 1 --force --out " + out +
+                             "; echo second=$?\n"
+                             "kill -9 $first; wait $first\n" +
+                             kBin + " -q train " + kSmoke + " --seeds 1 --force --out " + out +
+                             " >/dev/null; echo third=$?\n";
+  const auto r = run_shell(script);
+  INFO(r.out << r.err);
+  const auto first = r.out.find("first="), second = r.out.find("second=");
+  REQUIRE(first != std::string::npos);
+  REQUIRE(second != std::string::npos);
+  const std::string pid = r.out.substr(first + 6, r.out.find('\n', first) - first - 6);
+  CHECK(r.out.substr(second, 8) == "second=2");
+  CHECK(r.err.find("otec-crl: error: " + out + " is in use by PID " + pid + " (") != std::string::npos);
+  CHECK(r.err.find("configs/paper.yaml --methods ppo --seeds 42 --out " + out + ")") != std::string::npos);
+  CHECK(r.out.find("third=0") != std::string::npos);  // the kernel released the killed writer's lock
+}
+
 TEST_CASE("bad command lines: status 2 and one line each", "[robustness][cli][errors]") {
   TempDir dir;
   const std::pair<std::string, std::string> cases[] = {
