@@ -8,13 +8,14 @@
 #                                      print the line that points sbatch/squeue at them
 #   scripts/local_slurm.sh stop DIR    cancel the cluster's jobs, then stop exactly the
 #                                      daemons `start` started (by the PIDs in DIR/pids)
+#   scripts/local_slurm.sh check       exit 0 if slurmd can run here, else print why, exit 3
 #
 #   scripts/local_slurm.sh start /tmp/slurm && export SLURM_CONF=/tmp/slurm/slurm.conf
 #   scripts/slurm_sweep.sh -n 2 configs/smoke.yaml; squeue; scripts/local_slurm.sh stop /tmp/slurm
 set -euo pipefail
 
 usage() {
-  sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//'
+  sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'
   exit "${1:-2}"
 }
 die() {
@@ -55,6 +56,17 @@ start_daemon() {
   echo "$name $!" >>"$dir/pids"
 }
 
+# Why slurmd cannot start here, or nothing (status 1) when it can: Debian 12's slurmd reads
+# /sys/fs/cgroup at start even with proctrack/linuxproc and task/none, and a chroot or a
+# container without the cgroup mounts has none ("No filesystem mounted on /sys/fs/cgroup").
+missing_cgroup() {
+  if ! grep -qsE '^[^ ]+ /sys/fs/cgroup(/[^ ]*)? (cgroup2?|tmpfs) ' /proc/mounts; then
+    echo "slurmd needs a cgroup filesystem on /sys/fs/cgroup and none is mounted here (a chroot or container without /sys/fs/cgroup); mount one or run where one is"
+    return 0
+  fi
+  return 1
+}
+
 node_idle() {
   [ "$(sinfo --noheader --nodes="$node" --format=%t 2>/dev/null)" = idle ]
 }
@@ -63,6 +75,7 @@ start() {
   for program in munged slurmctld slurmd sinfo; do
     command -v "$program" >/dev/null || die "$program is not installed (scripts/setup.sh --slurm installs slurm-wlm and munge)"
   done
+  cgroup_problem=$(missing_cgroup) && die "$cgroup_problem"
   [ ! -e "$dir/pids" ] || die "$dir/pids exists: a cluster may still run there (scripts/local_slurm.sh stop $dir)"
   mkdir -p "$dir"/{munge,state,spool,log}
   chmod 700 "$dir/munge"
@@ -159,6 +172,13 @@ stop() {
 [ $# -ge 1 ] || usage
 case "$1" in
   -h | --help) usage 0 ;;
+  check)
+    if reason=$(missing_cgroup); then
+      echo "$reason"
+      exit 3
+    fi
+    exit 0
+    ;;
   start | stop) ;;
   *) usage ;;
 esac

@@ -3,7 +3,8 @@
 # slurmd from Debian's slurm-wlm and munge, started by scripts/local_slurm.sh on its own
 # ports, key and folders) runs the sweeps a cluster user would submit, and the merged results
 # are compared byte for byte with unsharded runs. Every daemon it started is stopped by PID,
-# whatever happens. Exit 77 (ctest: skipped) when Slurm is not installed.
+# whatever happens. Exit 77 (ctest: skipped) when Slurm is not installed, or when slurmd
+# cannot run here (no cgroup filesystem: scripts/local_slurm.sh check).
 #
 #   tests/slurm/test_slurm_sweep.sh build/otec-crl
 set -uo pipefail
@@ -18,6 +19,10 @@ for program in munged slurmctld slurmd sbatch squeue scontrol scancel; do
     exit 77
   fi
 done
+if ! reason=$("$src/scripts/local_slurm.sh" check); then
+  echo "SKIPPED: $reason"
+  exit 77
+fi
 
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/otec-slurm-test.XXXXXX")
 cluster=$tmp/cluster
