@@ -1,10 +1,12 @@
 // Interrupt and resume, failed runs, output that cannot be written, bad command lines:
 // nothing computed is lost and nothing half-written is left.
 #include <catch2/catch.hpp>
+#include <chrono>
 #include <filesystem>
 #include <map>
 #include <set>
 
+#include "core/common/rng.hpp"
 #include "tests/cli_runner.hpp"
 #include "tests/synthetic_netcdf.hpp"
 
@@ -237,6 +239,44 @@ TEST_CASE("one writer per output directory: a second is refused with the first's
   CHECK(r.err.find("otec-crl: error: " + out + " is in use by PID " + pid + " (") != std::string::npos);
   CHECK(r.err.find("configs/paper.yaml --methods ppo --seeds 42 --out " + out + ")") != std::string::npos);
   CHECK(r.out.find("third=0") != std::string::npos);  // the kernel released the killed writer's lock
+}
+
+TEST_CASE("SIGKILL at 8 seeded moments of a run, then --resume: the uninterrupted bytes every time",
+          "[robustness][crash]") {
+  TempDir dir;
+  const std::string flags =
+      " --methods ppo,ppo_ewc --seeds 1,2 --threads 2 --set experiment.timesteps_per_task=3000 --out ";
+  const auto started = std::chrono::steady_clock::now();
+  REQUIRE(run_cli("-q train " + kSmoke + flags + dir.file("whole")).status == 0);
+  const double whole = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  otec::Rng moments(2024);
+  std::size_t with_checkpoints = 0;
+  for (int k = 0; k < 8; ++k) {
+    // Counted from the start of training (the staging area exists), the k-th eighth of a
+    // span a little shorter than the run, at a seeded point inside it.
+    const double at = 0.8 * whole * (k + moments.uniform()) / 8.0;
+    const std::string out = dir.file("cut" + std::to_string(k));
+    INFO("killed " << at << " s into the training of a " << whole << " s run");
+    const auto killed = run_shell(kBin + " -q train " + kSmoke + flags + out + " >/dev/null 2>&1 & pid=$!; " +
+                                  "for i in $(seq 3000); do [ -d " + out +
+                                  "/.checkpoints.partial ] && break; sleep 0.01; done; sleep " + std::to_string(at) +
+                                  "; kill -KILL $pid 2>/dev/null; wait $pid; echo $?");
+    CHECK((killed.out == "137\n" || killed.out == "0\n"));  // killed, or done before the signal
+    for (const auto& entry : fs::recursive_directory_iterator(out)) {
+      if (entry.path().extension() == ".nc") {
+        ++with_checkpoints;
+        break;
+      }
+    }
+    const auto resumed = run_cli("-q train " + kSmoke + flags + out + " --resume");
+    INFO(resumed.err);
+    REQUIRE(resumed.status == 0);
+    for (const char* file : otec::test::kResultFiles) {
+      INFO(file);
+      CHECK(slurp(fs::path(out) / file) == slurp(dir.path() / "whole" / file));
+    }
+  }
+  CHECK(with_checkpoints >= 4);  // most moments fall after a task's checkpoint
 }
 
 TEST_CASE("bad command lines: status 2 and one line each", "[robustness][cli][errors]") {
