@@ -223,7 +223,10 @@ std::string methods_markdown() {
     const std::string strength = m.strength != nullptr ? format_double(m.strength(defaults)) : "—";
     std::string meaning;
     for (char c : m.meaning) meaning += c == '|' ? std::string("\\|") : std::string(1, c);  // a cell holds no bare |
-    out += "| `" + m.name + "` | " + kind + " | " + section + " | " + strength + " | " + meaning + " |\n";
+    for (const std::string& cell : {"`" + m.name + "`", std::string(kind), section, strength, meaning}) {
+      out.append("| ").append(cell).append(" ");
+    }
+    out += "|\n";
   }
   return out;
 }
