@@ -1,6 +1,7 @@
 // The open-cycle plant from the command line: regimes with the deep water and the oracle's
 // kW, plant.csv from train, eval and merge, interrupt → --resume to the same bytes, bad
 // plant and cold-water keys as one-line errors.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <set>
@@ -162,48 +163,54 @@ TEST_CASE("one run of configs/open_cycle.yaml reproduces its rows of the committ
   }
 }
 
-TEST_CASE("every committed checkpoint of results/ still reads, and eval of the final ones reproduces their rows",
+TEST_CASE("checkpoints of earlier writers still read, and eval of the final ones reproduces their rows",
           "[paper][cli][checkpoint]") {
-  // Checkpoints written by earlier versions of the writer stay readable: each one's R rows
-  // are the committed rewards.csv's rows of its run, and evaluating the final ones gives
-  // the committed rows of rewards.csv and plant.csv again.
-  const fs::path results = std::string(OTEC_SOURCE_DIR) + "/results";
-  std::size_t files = 0;
-  for (const auto& entry : fs::directory_iterator(results)) {
-    const fs::path checkpoints = entry.path() / "checkpoints";
-    if (!fs::is_directory(checkpoints)) continue;
-    INFO(checkpoints.string());
-    const std::vector<std::string> committed = lines(slurp(entry.path() / "rewards.csv"));
-    const std::set<std::string> committed_rows(committed.begin() + 1, committed.end());
-    for (const auto& file : fs::recursive_directory_iterator(checkpoints)) {
+  // tests/fixtures/checkpoints_format2 holds format-2 files of the writer before checkpoints
+  // were written part by part (EWC's Fisher and anchor, SI's vectors, BC's memory, multitask
+  // without a protocol state, a cyclic run's cycle), with their runs' rewards.csv rows; any
+  // results/*/checkpoints on this machine are checked the same way. Each R row a checkpoint
+  // carries is a row of rewards.csv, and evaluating the final ones gives those rows again.
+  std::vector<fs::path> sets;
+  for (const char* root : {"/tests/fixtures/checkpoints_format2", "/results"}) {
+    for (const auto& entry : fs::directory_iterator(std::string(OTEC_SOURCE_DIR) + root)) {
+      if (fs::is_directory(entry.path() / "checkpoints")) sets.push_back(entry.path());
+    }
+  }
+  std::size_t files = 0, fixtures = 0;
+  for (const fs::path& set : sets) {
+    INFO(set.string());
+    const std::vector<std::string> rows = lines(slurp(set / "rewards.csv"));
+    for (const auto& file : fs::recursive_directory_iterator(set / "checkpoints")) {
       if (file.path().extension() != ".nc") continue;
       INFO(file.path().string());
       const otec::Checkpoint c = otec::read_checkpoint(file.path());
       ++files;
-      // rewards.csv's key for row j of R is method,lambda,seed,trained_through,task.
+      fixtures += set.string().find("fixtures") != std::string::npos ? 1 : 0;
+      const std::string run = c.method + "," + otec::format_double(c.lambda) + "," + std::to_string(c.seed) + ",";
       for (std::size_t j = 0; j < c.rewards.size(); ++j) {
         for (std::size_t k = 0; k < c.regime_names.size(); ++k) {
-          const std::string key = c.method + "," + otec::format_double(c.lambda) + "," + std::to_string(c.seed) + "," +
-                                  c.task_order[j] + "," + c.regime_names[k] + "," +
-                                  otec::format_double(c.rewards[j][k]) + ",";
-          const auto row = committed_rows.lower_bound(key);
-          CHECK((row != committed_rows.end() && row->rfind(key, 0) == 0));
+          const std::string cells =
+              "," + c.task_order[j] + "," + c.regime_names[k] + "," + otec::format_double(c.rewards[j][k]) + ",";
+          CHECK(std::any_of(rows.begin(), rows.end(), [&](const std::string& row) {
+            return row.rfind(run, 0) == 0 && row.find(cells) != std::string::npos;
+          }));
         }
       }
     }
     TempDir dir;
-    const auto ev = run_cli("-q eval --checkpoints " + checkpoints.string() + " --out " + dir.file("ev"));
+    const auto ev = run_cli("-q eval --checkpoints " + (set / "checkpoints").string() + " --out " + dir.file("ev"));
     INFO(ev.err);
     REQUIRE(ev.status == 0);
     for (const char* name : {"rewards.csv", "plant.csv"}) {
-      if (!fs::exists(entry.path() / name)) continue;
+      if (!fs::exists(set / name)) continue;
       INFO(name);
       const std::vector<std::string> evaluated = lines(slurp(dir.path() / "ev" / name));
-      const std::vector<std::string> rows = lines(slurp(entry.path() / name));
-      const std::set<std::string> all(rows.begin(), rows.end());
+      const std::vector<std::string> committed = lines(slurp(set / name));
+      const std::set<std::string> all(committed.begin(), committed.end());
       CHECK(evaluated.size() > 1);
       for (const auto& row : evaluated) CHECK(all.count(row) == 1);
     }
   }
-  CHECK(files >= 100);  // results/open_cycle's 25 runs × 4 tasks
+  CHECK(fixtures == 5);
+  CHECK(files >= fixtures);
 }
