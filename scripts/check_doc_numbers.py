@@ -13,6 +13,7 @@ decimals, U+2212 for minus, p-values of Welch's two-sided t-test with one signif
 where below 0.05).
 """
 import csv
+import functools
 import math
 import os
 import re
@@ -26,6 +27,7 @@ METHOD_ORDER = ["ppo", "ppo_ewc", "ppo_online_ewc", "ppo_l2", "ppo_l2_init", "pp
                 "ppo_agem", "single_task", "multitask"]
 
 
+@functools.lru_cache(maxsize=None)  # each CSV is read once however many cells quote it
 def rows(*path):
     with open(os.path.join(RESULTS, *path), newline="", encoding="utf-8") as f:
         return list(csv.DictReader(f))
@@ -105,6 +107,7 @@ def per_seed(table, column):
     return out
 
 
+@functools.lru_cache(maxsize=None)
 def summary_of(*path):
     return {(r["method"], r["lambda"], r["metric"], r["trained_through"], r["task"]): r for r in rows(*path)}
 
