@@ -1,11 +1,13 @@
-// `otec-crl report DIR`: report.md (Tables III–VII ours beside the paper's, the methods table) from the CSVs
-// of `train` (DIR) and `ablate` (DIR/ablation by default); `--table N` prints one table.
+// `otec-crl report DIR`: report.md (Tables III–VII ours beside the paper's, the methods table, the
+// ranking) and, with two learners or more, significance.csv (its tests) from the CSVs of `train`
+// (DIR) and `ablate` (DIR/ablation by default); `--table N` prints one table.
 #include <spdlog/spdlog.h>
 
 #include <iostream>
 
 #include "app/command.hpp"
 #include "core/common/atomic_file.hpp"
+#include "core/experiment/ranking.hpp"
 #include "core/experiment/report.hpp"
 
 namespace otec::app {
@@ -31,6 +33,12 @@ int run_report(const ReportOptions& options) {
   const fs::path out = options.out.empty() ? fs::path(options.results) / "report.md" : fs::path(options.out);
   write_file_atomically(out, report_markdown(input));
   spdlog::info("wrote {}", out.string());
+  const std::vector<SignificanceRow> tests = significance_tests(input.train);
+  if (!tests.empty()) {
+    const fs::path csv = fs::path(options.results) / "significance.csv";
+    write_file_atomically(csv, significance_csv(tests));
+    spdlog::info("wrote {}", csv.string());
+  }
   return 0;
 }
 
@@ -45,8 +53,8 @@ Command add_report_command(CLI::App& app) {
   sub->add_option("--out", options->out, "where to write the report (default: RESULTS/report.md)");
   sub->add_option("--table", options->table,
                   "print only this table to stdout: 3-7 the paper's, 8 the methods, 9 the open-cycle plant, 10 the "
-                  "non-stationary stream")
-      ->check(CLI::Range(3, 10));
+                  "non-stationary stream, 11 the ranking with Holm-corrected Welch tests")
+      ->check(CLI::Range(3, 11));
   return {sub, [options] { return run_report(*options); }};
 }
 

@@ -2,11 +2,15 @@
 // `ablate --method`, interrupt → --resume to the same bytes and `eval` for every method.
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <filesystem>
+#include <map>
 #include <set>
 
+#include "core/common/csv_reader.hpp"
 #include "core/common/format.hpp"
 #include "core/experiment/method_table.hpp"
+#include "core/experiment/metrics.hpp"
 #include "tests/cli_runner.hpp"
 #include "tests/synthetic_netcdf.hpp"
 
@@ -246,6 +250,57 @@ TEST_CASE("forward transfer is computed against the single_task run of the same 
   REQUIRE(alone.status == 0);
   CHECK(alone.err.find("forward transfer not computed for seed 1: no single_task run of that seed") !=
         std::string::npos);
+}
+
+TEST_CASE("report's significance.csv: Welch's p of each learner against PPO from the CSVs, Holm-corrected",
+          "[cli][report][stats]") {
+  TempDir dir;
+  const auto run = run_cli("-q train " + kSmoke + " --methods ppo,ppo_ewc,ppo_l2,ppo_si,single_task --seeds 1,2,3 " +
+                           "--out " + dir.file("r"));
+  INFO(run.err);
+  REQUIRE(run.status == 0);
+  REQUIRE(run_cli("-q report " + dir.file("r")).status == 0);
+  // Recomputed here from continual_metrics.csv, the test's own Welch and Holm.
+  const otec::CsvFile metrics = otec::CsvFile::read(dir.path() / "r/continual_metrics.csv");
+  std::map<std::string, std::vector<double>> a_of;
+  for (std::size_t r = 0; r < metrics.rows(); ++r) {
+    a_of[metrics.text(r, metrics.column("method"))].push_back(metrics.number(r, metrics.column("A")));
+  }
+  const auto welch = [](const std::vector<double>& x, const std::vector<double>& y) {
+    const auto moments = [](const std::vector<double>& v) {
+      double mean = 0, var = 0;
+      for (double e : v) mean += e / static_cast<double>(v.size());
+      for (double e : v) var += (e - mean) * (e - mean) / static_cast<double>(v.size() - 1);
+      return std::pair{mean, var / static_cast<double>(v.size())};
+    };
+    const auto [mx, vx] = moments(x);
+    const auto [my, vy] = moments(y);
+    const double t = (mx - my) / std::sqrt(vx + vy);
+    const double dof = (vx + vy) * (vx + vy) / (vx * vx / 2.0 + vy * vy / 2.0);  // n − 1 = 2
+    return otec::student_t_two_sided_p(t, dof);
+  };
+  const otec::CsvFile tests = otec::CsvFile::read(dir.path() / "r/significance.csv");
+  std::vector<double> p, holm;
+  for (std::size_t r = 0; r < tests.rows(); ++r) {
+    if (tests.text(r, tests.column("family")) != "vs_ppo" || tests.text(r, tests.column("metric")) != "A") continue;
+    const std::string method = tests.text(r, tests.column("method_a"));
+    INFO(method);
+    CHECK(tests.text(r, tests.column("method_b")) == "ppo");
+    p.push_back(tests.number(r, tests.column("p")));
+    holm.push_back(tests.number(r, tests.column("p_holm")));
+    CHECK(p.back() == Approx(welch(a_of[method], a_of["ppo"])).epsilon(1e-12));
+  }
+  REQUIRE(p.size() == 3);  // the three learners beside PPO; single_task is a reference
+  std::vector<std::size_t> order = {0, 1, 2};
+  std::sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) { return p[i] < p[j]; });
+  double running = 0;
+  for (std::size_t rank = 0; rank < 3; ++rank) {
+    running = std::max(running, std::min(1.0, static_cast<double>(3 - rank) * p[order[rank]]));
+    CHECK(holm[order[rank]] == Approx(running).epsilon(1e-12));
+  }
+  const std::string report = slurp(dir.path() / "r/report.md");
+  CHECK(report.find("### Ranking") != std::string::npos);
+  CHECK(report.find("FT (of seed means, CW)") != std::string::npos);
 }
 
 TEST_CASE("configs/methods.yaml reproduces the committed results/methods byte for byte", "[paper][cli][methods]") {

@@ -1,6 +1,7 @@
 // Forgetting, stability–plasticity and the statistics, on hand-made matrices.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <limits>
 
 #include "core/experiment/metrics.hpp"
 
@@ -56,6 +57,19 @@ TEST_CASE("Student t and Welch's test p-values", "[metrics][stats]") {
   CHECK(p < 0.05);
   CHECK(std::isnan(welch_t_test_p({1}, {2, 3})));
   CHECK(std::isnan(welch_t_test_p({1, 1}, {1, 1})));
+}
+
+TEST_CASE("Holm's correction multiplies the i-th smallest p by m − i + 1 and keeps the order", "[metrics][stats]") {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  // Sorted: 0.005 × 4 = 0.02, 0.01 × 3 = 0.03, 0.03 × 2 = 0.06, 0.04 × 1 = 0.04 → raised to 0.06.
+  const std::vector<double> adjusted = holm_adjusted({0.01, 0.04, nan, 0.03, 0.005});
+  CHECK(adjusted[0] == Approx(0.03));
+  CHECK(adjusted[1] == Approx(0.06));
+  CHECK(std::isnan(adjusted[2]));  // not a test: not counted in m
+  CHECK(adjusted[3] == Approx(0.06));
+  CHECK(adjusted[4] == Approx(0.02));
+  CHECK(holm_adjusted({0.6, 0.7}) == std::vector<double>{1.0, 1.0});  // capped at 1
+  CHECK(holm_adjusted({}).empty());
 }
 
 TEST_CASE("quantiles interpolate between order statistics as numpy's default does", "[metrics][bootstrap]") {

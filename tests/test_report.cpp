@@ -67,7 +67,8 @@ TEST_CASE("report on a hand-made results directory gives the hand-computed table
     CHECK_FALSE(has(t6.out, "Table VII"));
     const auto t5 = run_cli("-q report " + kFixture + " --table 5");
     CHECK(has(t5.out, "No ablation results"));
-    CHECK(run_cli("-q report " + kFixture + " --table 11").status == 2);
+    CHECK(run_cli("-q report " + kFixture + " --table 12").status == 2);
+    CHECK(has(run_cli("-q report " + kFixture + " --table 11").out, "### Ranking"));
     CHECK(has(run_cli("-q report " + kFixture + " --table 10").out, "The paper's protocol"));
     CHECK(has(run_cli("-q report " + kFixture + " --table 9").out, "Not the open-cycle plant"));
   }

@@ -49,4 +49,10 @@ double student_t_two_sided_p(double t, double dof);
 // Welch's two-sample t-test p-value (two-sided); NaN when undefined (n < 2 or zero variance).
 double welch_t_test_p(const std::vector<double>& a, const std::vector<double>& b);
 
+// Holm's step-down correction of a family of p-values (Holm 1979): the i-th smallest of m is
+// multiplied by m − i + 1, made non-decreasing in that order and capped at 1, so rejecting each
+// adjusted p < α holds the family-wise error at α. NaN entries are not tests: they stay NaN
+// and do not count in m.
+std::vector<double> holm_adjusted(const std::vector<double>& p);
+
 }  // namespace otec

@@ -13,6 +13,7 @@
 #include "core/experiment/method_table.hpp"
 #include "core/experiment/metrics.hpp"
 #include "core/experiment/paper_reference.hpp"
+#include "core/experiment/ranking.hpp"
 #include "core/experiment/stream_metrics.hpp"
 
 namespace otec {
@@ -511,10 +512,12 @@ std::string report_table(const ReportInput& input, int table) {
       return table9(input.train);
     case 10:
       return table10(input.train);
+    case 11:
+      return ranking_table(input.train);
     default:
       throw InputError("--table " + std::to_string(table) +
-                       ": the tables are 3 to 7 (the paper's), 8 (methods), 9 (the open-cycle plant) and 10 (the "
-                       "non-stationary stream)");
+                       ": the tables are 3 to 7 (the paper's), 8 (methods), 9 (the open-cycle plant), 10 (the "
+                       "non-stationary stream) and 11 (the ranking with Holm-corrected tests)");
   }
 }
 
@@ -534,6 +537,7 @@ std::string report_markdown(const ReportInput& input) {
       << "). The paper's numbers (§4–§5) are printed as a reference; "
       << "nothing was tuned toward them.\n\n";
   for (int table = 3; table <= 8; ++table) out << report_table(input, table) << "\n";
+  if (!significance_tests(set).empty()) out << report_table(input, 11) << "\n";
   if (!set.reference.oracle_net_kw.empty()) out << report_table(input, 9) << "\n";
   if (set.reference.protocol.nonstationary) out << report_table(input, 10) << "\n";
   out << "### Figures\n\n"
