@@ -11,6 +11,8 @@ features:
   delta_t_scale: 40.0
 split: {train_fraction: 0.8}
 ewc: {lambda: 5000}  # the paper's λ (Table II); the swept default of ppo_ewc is 30
+# Algorithm 1 (lines 16-17): the Fisher from the task's final rollout, one action drawn per state.
+cl: {task_sample: final_rollout}
 regimes:
   - name: T1
     description: High-temperature stable (dry-season peak)

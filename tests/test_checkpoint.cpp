@@ -42,9 +42,11 @@ TEST_CASE("checkpoint write → read → evaluate is identical", "[experiment][c
   CHECK(back.adam_m == original.adam_m);
   CHECK(back.adam_v == original.adam_v);
   CHECK(back.adam_step == original.adam_step);
-  REQUIRE(back.method_state.size() == 2 * 3);  // separate: a Fisher and an anchor per task
+  // separate: a Fisher and an anchor per task, then where the task sample's stream stands
+  // (between tasks it keeps no columns).
+  REQUIRE(back.method_state.size() == 2 * 3 + 1);
   for (std::size_t i = 0; i < back.method_state.size(); ++i) {
-    CHECK(back.method_state[i].name == (i % 2 == 0 ? "ewc_fisher" : "ewc_anchor"));
+    CHECK(back.method_state[i].name == (i == 6 ? "ewc_sample_layout" : i % 2 == 0 ? "ewc_fisher" : "ewc_anchor"));
     CHECK(back.method_state[i].values == original.method_state[i].values);
   }
   CHECK(back.regime_names == std::vector<std::string>{"T1", "T2", "T3", "T4"});

@@ -168,9 +168,10 @@ TEST_CASE("L2 anchors every regularized parameter at the latest task, L2-init at
   const Eigen::VectorXf later = t.params + Eigen::VectorXf::Constant(t.params.size(), 0.1F);
   l2.end_task({t.net, later, t.states, rng});
   CHECK(l2.anchor() == later);
-  CHECK(l2.importance().head(t.net.policy_count()) == Eigen::VectorXf::Ones(t.net.policy_count()));  // not summed
+  // Two tasks seen: weight 2 on every policy parameter (l2.combine: add, Continual World's).
+  CHECK(l2.importance().head(t.net.policy_count()).isConstant(2.0F));
   CHECK(l2.importance().tail(t.params.size() - t.net.policy_count()).isZero());
-  CHECK(l2.penalty(t.params) == Approx(2.0 * 0.01 * static_cast<double>(t.net.policy_count())).epsilon(1e-4));
+  CHECK(l2.penalty(t.params) == Approx(2.0 * 2 * 0.01 * static_cast<double>(t.net.policy_count())).epsilon(1e-4));
 
   L2InitConfig with_critic;
   with_critic.regularize_critic = true;
@@ -306,7 +307,9 @@ TEST_CASE("every method's table entry builds what its kind needs, and its state 
   CHECK(copy->penalty(moved) == penalty);
 }
 
-TEST_CASE("the behaviour-cloning term's gradient matches finite differences", "[cl][bc][gradient]") {
+TEST_CASE("the behaviour-cloning term's gradient matches finite differences, MSE and KL", "[cl][bc][gradient]") {
+  const CloningLoss kind = GENERATE(CloningLoss::mse, CloningLoss::kl);
+  INFO((kind == CloningLoss::kl ? "kl" : "mse"));
   const TinyNet t;
   // Samples: the state, then μ* and log σ* (as the memory keeps them), made up.
   const Eigen::Index targets = 2 * Eigen::Index{kActionSize};
@@ -319,23 +322,34 @@ TEST_CASE("the behaviour-cloning term's gradient matches finite differences", "[
   Eigen::MatrixXf d_mean(kActionSize, samples.cols());
   Eigen::VectorXf gradient = Eigen::VectorXf::Zero(t.params.size());
   const double lambda = 3.0;
-  behaviour_cloning_loss(t.net, t.params.data(), samples, lambda, ws, d_mean, gradient.data());
-  // The same loss in double precision (the double network of the same shape), differenced
-  // centrally: float forward passes leave too little precision for finite differences.
+  behaviour_cloning_loss(t.net, t.params.data(), samples, lambda, kind, ws, d_mean, gradient.data());
+  // The same loss written from its definition in double precision (the double network of the
+  // same shape), differenced centrally: float forward passes leave too little precision.
   const ActorCritic<double> net64(4, NetworkConfig{{5, 4}, "tanh", -0.3});
   const Eigen::MatrixXd samples64 = samples.cast<double>();
   MlpWorkspace<double> ws64(net64.actor().shape(), samples.cols());
   auto loss64 = [&](const Eigen::VectorXd& p) {
     const Eigen::MatrixXd mean = net64.actor().forward(p.data(), samples64.topRows(4), ws64);
     const Eigen::VectorXd log_std = p.segment(net64.log_std_offset(), kActionSize);
-    return lambda *
-           ((mean - samples64.middleRows(4, kActionSize)).squaredNorm() +
-            (samples64.bottomRows(kActionSize).colwise() - log_std).squaredNorm()) /
-           static_cast<double>(samples.cols());
+    const Eigen::MatrixXd target_mean = samples64.middleRows(4, kActionSize);
+    const Eigen::MatrixXd target_log_std = samples64.bottomRows(kActionSize);
+    double total = 0.0;
+    for (Eigen::Index b = 0; b < samples.cols(); ++b) {
+      for (Eigen::Index d = 0; d < kActionSize; ++d) {
+        const double s = std::exp(log_std[d]), s_star = std::exp(target_log_std(d, b));
+        const double gap = mean(d, b) - target_mean(d, b);
+        // KL(N(μ*, σ*²) ‖ N(μ, σ²)) = log(σ/σ*) + (σ*² + (μ* − μ)²)/(2σ²) − ½
+        total += kind == CloningLoss::kl
+                     ? std::log(s / s_star) + (s_star * s_star + gap * gap) / (2 * s * s) - 0.5
+                     : gap * gap + (log_std[d] - target_log_std(d, b)) * (log_std[d] - target_log_std(d, b));
+      }
+    }
+    return lambda * total / static_cast<double>(samples.cols());
   };
   const Eigen::VectorXd params64 = t.params.cast<double>();
-  CHECK(loss64(params64) ==
-        Approx(behaviour_cloning_loss(t.net, t.params.data(), samples, lambda, ws, d_mean, nullptr)).epsilon(1e-5));
+  CHECK(
+      loss64(params64) ==
+      Approx(behaviour_cloning_loss(t.net, t.params.data(), samples, lambda, kind, ws, d_mean, nullptr)).epsilon(1e-5));
   for (Eigen::Index i = 0; i < t.net.policy_count(); i += 3) {
     Eigen::VectorXd plus = params64, minus = params64;
     plus[i] += 1e-6;
@@ -343,6 +357,13 @@ TEST_CASE("the behaviour-cloning term's gradient matches finite differences", "[
     const double numeric = (loss64(plus) - loss64(minus)) / 2e-6;
     INFO("parameter " << i);
     CHECK(gradient[i] == Approx(numeric).epsilon(1e-3).margin(1e-6));
+  }
+  for (Eigen::Index d = 0; d < kActionSize; ++d) {  // the log σ entries, each
+    const Eigen::Index i = t.net.log_std_offset() + d;
+    Eigen::VectorXd plus = params64, minus = params64;
+    plus[i] += 1e-6;
+    minus[i] -= 1e-6;
+    CHECK(gradient[i] == Approx((loss64(plus) - loss64(minus)) / 2e-6).epsilon(1e-3).margin(1e-6));
   }
   CHECK(gradient.tail(t.params.size() - t.net.policy_count()).isZero());  // the critic is not involved
 }
@@ -414,7 +435,7 @@ TEST_CASE("with a huge λ behaviour cloning keeps the actor's outputs on remembe
     const Eigen::MatrixXf first = bc.memory().data().leftCols(bc.memory().size() / 2);
     MlpWorkspace<float> ws(net.actor().shape(), first.cols());
     Eigen::MatrixXf d_mean(kActionSize, first.cols());
-    return behaviour_cloning_loss(net, last.data(), first, 1.0, ws, d_mean, nullptr);
+    return behaviour_cloning_loss(net, last.data(), first, 1.0, CloningLoss::mse, ws, d_mean, nullptr);
   };
   const double free = distance(0.0);
   const double held = distance(1e4);

@@ -111,7 +111,7 @@ TEST_CASE("Fisher modes on a hand-made two-task example", "[cl][ewc]") {
   separate.add_gradient(theta, g);
   CHECK(g[0] == Approx(2 * (1 * 2 + 3 * 1)));
   CHECK(g[1] == Approx(2 * (2 * 3 + 0.5 * 2)));
-  CHECK_THROWS(Ewc(1.0, EwcConfig{"average", 1.0, false}));
+  CHECK_THROWS(Ewc(1.0, EwcConfig{"average", "monte_carlo", 1.0, false}));
 }
 
 TEST_CASE("PPO+EWC with λ = 0 is the PPO baseline bit for bit", "[cl][ewc][determinism]") {

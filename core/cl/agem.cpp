@@ -1,6 +1,7 @@
 #include "core/cl/agem.hpp"
 
 #include "core/common/errors.hpp"
+#include "core/rl/gaussian.hpp"
 
 namespace otec {
 
@@ -11,16 +12,33 @@ void agem_project(Eigen::Ref<Eigen::VectorXf> gradient, const Eigen::Ref<const E
   gradient -= static_cast<float>(dot / norm2) * reference;
 }
 
-Agem::Agem(const AgemConfig& config, const PpoConfig& ppo, std::uint64_t seed)
+Agem::Agem(const AgemConfig& config, const PpoConfig& ppo, std::uint64_t seed, TaskSampleMode sampling)
     // The actor's PPO loss: the clipped surrogate and the entropy term, no value loss.
     : config_(config),
       coefficients_{ppo.clip_range, 0.0, ppo.ent_coef, true, false},
       batch_(ppo.batch_size),
-      memory_(seed) {}
+      memory_(seed),
+      sample_(sampling, config.memory_per_task, seed) {}
 
 void Agem::start_task(const TaskStart& task) {
   resume(task);
   memory_.start_task();
+  sample_.start_segment();
+}
+
+namespace {
+
+// A rollout's transitions as memory columns: the state, the action, log π_old and the advantage.
+Eigen::MatrixXf transitions(const RolloutBuffer& r) {
+  Eigen::MatrixXf columns(r.observations.rows() + kActionSize + 2, r.size());
+  columns << r.observations, r.actions, r.log_probs.transpose(), r.advantages.transpose();
+  return columns;
+}
+
+}  // namespace
+
+void Agem::observe_rollout(const RolloutBuffer& rollout) {
+  if (sample_.mode() == TaskSampleMode::reservoir) sample_.offer(transitions(rollout));
 }
 
 void Agem::resume(const TaskStart& task) {
@@ -50,14 +68,36 @@ void Agem::add_gradient(const Eigen::Ref<const Eigen::VectorXf>& parameters, Eig
 
 void Agem::end_task(const TaskEnd& task) {
   if (task.final_rollout == nullptr) throw RunError("A-GEM needs the task's final rollout");
-  const RolloutBuffer& r = *task.final_rollout;
-  Eigen::MatrixXf samples(r.observations.rows() + kActionSize + 2, r.size());
-  samples << r.observations, r.actions, r.log_probs.transpose(), r.advantages.transpose();
-  memory_.append(samples, config_.memory_per_task);
+  Eigen::MatrixXf kept = sample_.columns(transitions(*task.final_rollout));
+  if (sample_.mode() == TaskSampleMode::reservoir) {
+    // The sample spans the task's rollouts, each collected by the policy of its time: their
+    // log π_old would make the reference loss's ratio π_θ/π_old measure the distance to those
+    // earlier policies. The reference is the policy the task ended with, so its log π.
+    const Eigen::Index obs = task.network.actor().shape().inputs();
+    MlpWorkspace<float> ws(task.network.actor().shape(), kept.cols());
+    const Eigen::MatrixXf mean = task.network.actor().forward(task.parameters.data(), kept.topRows(obs), ws);
+    const float* log_std = task.parameters.data() + task.network.log_std_offset();
+    const bool squashed = task.network.squashed();
+    for (Eigen::Index c = 0; c < kept.cols(); ++c) {
+      const float* action = kept.col(c).data() + obs;
+      kept(obs + kActionSize, c) = squashed
+                                       ? squashed_gaussian_log_prob(action, mean.col(c).data(), log_std, kActionSize)
+                                       : gaussian_log_prob(action, mean.col(c).data(), log_std, kActionSize);
+    }
+  }
+  memory_.append(kept, config_.memory_per_task);
+  sample_.clear();
 }
 
-std::vector<NamedVector> Agem::state() const { return memory_.state("agem"); }
+std::vector<NamedVector> Agem::state() const {
+  std::vector<NamedVector> state = memory_.state("agem");
+  for (auto& v : sample_.state("agem")) state.push_back(std::move(v));
+  return state;
+}
 
-void Agem::restore(const std::vector<NamedVector>& state) { memory_.restore(state, "agem"); }
+void Agem::restore(const std::vector<NamedVector>& state) {
+  memory_.restore(state, "agem");
+  sample_.restore(state, "agem");
+}
 
 }  // namespace otec

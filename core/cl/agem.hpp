@@ -1,8 +1,9 @@
 #pragma once
 // A-GEM (Chaudhry et al. 2019) for PPO: each task's end keeps `memory_per_task` transitions
-// (s, a, log π_old, advantage) of its final rollout; every PPO minibatch then draws a memory
-// minibatch of the same size, g_ref = ∇ of the actor's PPO loss on it, and when the PPO
-// gradient g would raise that loss (g·g_ref < 0) it is projected:
+// (s, a, log π_old, advantage) of the task (a uniform sample of all its rollouts, log π_old then
+// that of the policy the task ended with; or of its final rollout: cl.task_sample); every PPO minibatch then draws a
+// memory minibatch of the same size, g_ref = ∇ of the actor's PPO loss on it, and when the PPO gradient g would raise
+// that loss (g·g_ref < 0) it is projected:
 //   g ← g − (g·g_ref / ‖g_ref‖²) g_ref,
 // before the method-free clip and Adam step. A-GEM has no strength λ.
 #include <Eigen/Dense>
@@ -11,6 +12,7 @@
 
 #include "core/cl/method_configs.hpp"
 #include "core/cl/replay_memory.hpp"
+#include "core/cl/task_sample.hpp"
 #include "core/rl/ppo_config.hpp"
 #include "core/rl/ppo_loss.hpp"
 #include "core/rl/regularizer.hpp"
@@ -22,12 +24,14 @@ void agem_project(Eigen::Ref<Eigen::VectorXf> gradient, const Eigen::Ref<const E
 
 class Agem final : public Regularizer {
  public:
-  Agem(const AgemConfig& config, const PpoConfig& ppo, std::uint64_t seed);
+  Agem(const AgemConfig& config, const PpoConfig& ppo, std::uint64_t seed,
+       TaskSampleMode sampling = TaskSampleMode::final_rollout);
 
   double penalty(const Eigen::Ref<const Eigen::VectorXf>& /*parameters*/) const override { return 0.0; }
   void add_gradient(const Eigen::Ref<const Eigen::VectorXf>& parameters, Eigen::Ref<Eigen::VectorXf> gradient) override;
   void start_task(const TaskStart& task) override;
   void resume(const TaskStart& task) override;
+  void observe_rollout(const RolloutBuffer& rollout) override;
   void end_task(const TaskEnd& task) override;
   std::vector<NamedVector> state() const override;
   void restore(const std::vector<NamedVector>& state) override;
@@ -43,6 +47,7 @@ class Agem final : public Regularizer {
   PpoCoefficients coefficients_;
   Eigen::Index batch_;
   ReplayMemory memory_;
+  TaskSample sample_;
   Eigen::Index observations_ = 0;
   std::optional<PpoLoss<float>> loss_;
   Eigen::MatrixXf minibatch_;

@@ -1,8 +1,10 @@
 #pragma once
 // Behaviour-cloning replay (as in ClonEx, policy distillation): at each task's end the actor's
-// outputs on `memory_per_task` states of its final rollout are kept; while later tasks train,
-// every PPO minibatch is joined by a memory minibatch of the same size and the loss gains
-//   λ · mean_b (‖μ_θ(s_b) − μ*_b‖² + ‖log σ − log σ*_b‖²),
+// outputs on `memory_per_task` states of the task (a uniform sample of all its rollouts, or of
+// its final rollout: cl.task_sample) are kept; while later tasks train, every PPO minibatch is
+// joined by a memory minibatch of the same size and the loss gains
+//   mse: λ · mean_b (‖μ_θ(s_b) − μ*_b‖² + ‖log σ − log σ*_b‖²), or
+//   kl:  λ · mean_b KL(π*_b ‖ π_θ) = λ · mean_b Σ_d [log σ_d − log σ*_bd + (σ*_bd² + (μ*_bd − μ_d)²)/(2σ_d²) − ½],
 // μ*, log σ* the outputs when s_b's task ended: one extra forward and backward of the actor.
 #include <Eigen/Dense>
 #include <cstdint>
@@ -10,26 +12,31 @@
 
 #include "core/cl/method_configs.hpp"
 #include "core/cl/replay_memory.hpp"
+#include "core/cl/task_sample.hpp"
 #include "core/rl/regularizer.hpp"
 
 namespace otec {
 
-// λ·mean_b (‖μ_θ(s_b) − μ*_b‖² + ‖log σ − log σ*_b‖²) over the columns of `samples` (the state,
-// then μ*, then log σ*), with its gradient added to `gradient` when that is not null. `ws` and
-// `d_mean` (actions × at least samples.cols()) are the caller's buffers.
+enum class CloningLoss { mse, kl };
+
+// The loss above over the columns of `samples` (the state, then μ*, then log σ*), with its
+// gradient added to `gradient` when that is not null. `ws` and `d_mean` (actions × at least
+// samples.cols()) are the caller's buffers.
 double behaviour_cloning_loss(const ActorCritic<float>& network, const float* parameters,
-                              const Eigen::Ref<const Eigen::MatrixXf>& samples, double lambda, MlpWorkspace<float>& ws,
-                              Eigen::MatrixXf& d_mean, float* gradient);
+                              const Eigen::Ref<const Eigen::MatrixXf>& samples, double lambda, CloningLoss loss,
+                              MlpWorkspace<float>& ws, Eigen::MatrixXf& d_mean, float* gradient);
 
 class BehaviourCloning final : public Regularizer {
  public:
-  BehaviourCloning(double lambda, const BcConfig& config, std::uint64_t seed, Eigen::Index batch_size);
+  BehaviourCloning(double lambda, const BcConfig& config, std::uint64_t seed, Eigen::Index batch_size,
+                   TaskSampleMode sampling = TaskSampleMode::final_rollout);
 
   // Over the whole memory (for tests; training uses minibatches).
   double penalty(const Eigen::Ref<const Eigen::VectorXf>& parameters) const override;
   void add_gradient(const Eigen::Ref<const Eigen::VectorXf>& parameters, Eigen::Ref<Eigen::VectorXf> gradient) override;
   void start_task(const TaskStart& task) override;
   void resume(const TaskStart& task) override;
+  void observe_rollout(const RolloutBuffer& rollout) override { sample_.offer(rollout.observations); }
   void end_task(const TaskEnd& task) override;
   std::vector<NamedVector> state() const override;
   void restore(const std::vector<NamedVector>& state) override;
@@ -42,7 +49,9 @@ class BehaviourCloning final : public Regularizer {
  private:
   double lambda_;
   BcConfig config_;
+  CloningLoss loss_;
   Eigen::Index batch_;
+  TaskSample sample_;
   const ActorCritic<float>* network_ = nullptr;
   ReplayMemory memory_;
   std::optional<MlpWorkspace<float>> workspace_;

@@ -24,6 +24,8 @@ struct ConsolidationConfig {
   int consolidate_every = 3072;              // interval: env steps between consolidations
   std::string lambda_schedule = "constant";  // constant | shift
   DetectorConfig detector;
+  std::string task_sample = "reservoir";  // reservoir | final_rollout: what importance and memories are taken from
+  int importance_sample = 2048;           // states of the reservoir EWC, online EWC and MAS estimate importance on
   bool at_boundaries() const { return consolidate == "boundary"; }
   bool detected() const { return consolidate == "detected"; }
   bool shift_schedule() const { return lambda_schedule == "shift"; }
@@ -48,6 +50,14 @@ inline void describe(ConfigVisitor& v, ConsolidationConfig& c) {
            "constant: λ throughout; shift: λ·W1(previous, next ΔT̂)/mean W1 after each consolidation",
            false,
            {"constant", "shift"}});
+  v.field({"task_sample",
+           &c.task_sample,
+           "what EWC, online EWC and MAS estimate importance on and BC and A-GEM remember: reservoir (a uniform sample "
+           "of every rollout since the last consolidation) or final_rollout (the last rollout alone, the paper's EWC)",
+           false,
+           {"reservoir", "final_rollout"}});
+  v.field({"importance_sample", &c.importance_sample,
+           "cl.task_sample: reservoir — states EWC, online EWC and MAS keep for their importance"});
   v.section("detector", "Page–Hinkley change detector (consolidate: detected)",
             [&c](ConfigVisitor& s) { describe(s, c.detector); });
 }

@@ -13,6 +13,19 @@ FisherMode parse_fisher_mode(const std::string& name) {
   throw InputError("ewc.fisher: '" + name + "' is not sum, replace, online or separate");
 }
 
+namespace {
+
+// The critic's importance (∂V/∂φ)² summed over the states, both estimates' (V is not sampled).
+void add_critic_importance(const ActorCritic<float>& network, const float* params, const Eigen::MatrixXf& states,
+                           Eigen::VectorXf& fisher) {
+  MlpWorkspace<float> critic_ws(network.critic().shape(), states.cols());
+  network.critic().forward(params + network.critic_offset(), states, critic_ws);
+  network.critic().backward_squared(params + network.critic_offset(), states, Eigen::MatrixXf::Ones(1, states.cols()),
+                                    critic_ws, fisher.data() + network.critic_offset());
+}
+
+}  // namespace
+
 Eigen::VectorXf diagonal_fisher(const ActorCritic<float>& network, const Eigen::VectorXf& parameters,
                                 const Eigen::MatrixXf& states, Rng& rng, bool include_critic) {
   const Eigen::Index n = states.cols();
@@ -36,18 +49,46 @@ Eigen::VectorXf diagonal_fisher(const ActorCritic<float>& network, const Eigen::
     }
   }
   network.actor().backward_squared(params, states, d_mean, actor_ws, fisher.data());
-  if (include_critic) {
-    MlpWorkspace<float> critic_ws(network.critic().shape(), n);
-    network.critic().forward(params + network.critic_offset(), states, critic_ws);
-    network.critic().backward_squared(params + network.critic_offset(), states, Eigen::MatrixXf::Ones(1, n), critic_ws,
-                                      fisher.data() + network.critic_offset());
-  }
+  if (include_critic) add_critic_importance(network, params, states, fisher);
   fisher /= static_cast<float>(n);
   return fisher;
 }
 
-Ewc::Ewc(double lambda, const EwcConfig& config)
-    : lambda_(lambda), config_(config), mode_(parse_fisher_mode(config.fisher)) {}
+Eigen::VectorXf analytic_fisher(const ActorCritic<float>& network, const Eigen::VectorXf& parameters,
+                                const Eigen::MatrixXf& states, bool include_critic) {
+  const Eigen::Index n = states.cols();
+  Eigen::VectorXf fisher = Eigen::VectorXf::Zero(parameters.size());
+  if (n == 0) return fisher;
+  const float* params = parameters.data();
+  const float* log_std = params + network.log_std_offset();
+  MlpWorkspace<float> actor_ws(network.actor().shape(), n);
+  network.actor().forward(params, states, actor_ws);
+  // Per action dimension, one backward of ∂μ_d/σ_d (the forward's activations stay in the
+  // workspace): its squared per-sample gradients summed over d give Σ_d (∂μ_d/∂θ)²/σ_d² (the
+  // cross terms vanish in expectation over a).
+  for (int d = 0; d < kActionSize; ++d) {
+    Eigen::MatrixXf d_mean = Eigen::MatrixXf::Zero(kActionSize, n);
+    d_mean.row(d).setConstant(std::exp(-log_std[d]));
+    network.actor().backward_squared(params, states, d_mean, actor_ws, fisher.data());
+    fisher[network.log_std_offset() + d] = 2.0F * static_cast<float>(n);  // E[((a−μ)²/σ² − 1)²] = 2
+  }
+  if (include_critic) add_critic_importance(network, params, states, fisher);
+  fisher /= static_cast<float>(n);
+  return fisher;
+}
+
+Ewc::Ewc(double lambda, const EwcConfig& config, TaskSample sample)
+    : lambda_(lambda),
+      config_(config),
+      mode_(parse_fisher_mode(config.fisher)),
+      analytic_(config.estimate == "analytic"),
+      sample_(std::move(sample)) {
+  if (!analytic_ && config.estimate != "monte_carlo") {
+    throw InputError("ewc.estimate: '" + config.estimate + "' is not monte_carlo or analytic");
+  }
+}
+
+void Ewc::start_task(const TaskStart& /*task*/) { sample_.start_segment(); }
 
 double Ewc::penalty(const Eigen::Ref<const Eigen::VectorXf>& parameters) const {
   double total = 0.0;
@@ -70,20 +111,22 @@ std::vector<NamedVector> Ewc::state() const {
     state.push_back({std::string(kEwcFisherName), a.fisher});
     state.push_back({std::string(kEwcAnchorName), a.parameters});
   }
+  for (auto& v : sample_.state("ewc")) state.push_back(std::move(v));
   return state;
 }
 
 void Ewc::restore(const std::vector<NamedVector>& state) {
-  if (state.size() % 2 != 0) throw InputError("checkpoint: EWC state is not pairs of Fisher and anchor");
   std::vector<EwcAnchor> anchors;
-  for (std::size_t i = 0; i < state.size(); i += 2) {
-    if (state[i].name != kEwcFisherName || state[i + 1].name != kEwcAnchorName ||
+  std::size_t i = 0;
+  for (; i < state.size() && state[i].name == kEwcFisherName; i += 2) {
+    if (i + 1 >= state.size() || state[i + 1].name != kEwcAnchorName ||
         state[i].values.size() != state[i + 1].values.size()) {
       throw InputError("checkpoint: EWC state is not pairs of Fisher and anchor");
     }
     anchors.push_back({state[i].values, state[i + 1].values});
   }
   anchors_ = std::move(anchors);
+  sample_.restore({state.begin() + static_cast<std::ptrdiff_t>(i), state.end()}, "ewc");
 }
 
 void Ewc::consolidate(const Eigen::VectorXf& task_fisher, const Eigen::VectorXf& parameters) {
@@ -109,9 +152,11 @@ void Ewc::consolidate(const Eigen::VectorXf& task_fisher, const Eigen::VectorXf&
 }
 
 void Ewc::end_task(const TaskEnd& task) {
-  consolidate(
-      diagonal_fisher(task.network, task.parameters, task.final_rollout_states, task.rng, config_.regularize_critic),
-      task.parameters);
+  const Eigen::MatrixXf states = sample_.columns(task.final_rollout_states);
+  consolidate(analytic_ ? analytic_fisher(task.network, task.parameters, states, config_.regularize_critic)
+                        : diagonal_fisher(task.network, task.parameters, states, task.rng, config_.regularize_critic),
+              task.parameters);
+  sample_.clear();
 }
 
 }  // namespace otec

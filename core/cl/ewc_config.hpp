@@ -8,10 +8,11 @@ namespace otec {
 // `ewc`: Elastic Weight Consolidation (paper §3.8, Eq. 11–12). A non-empty
 // `experiment.lambda` (or --lambda) replaces `lambda`, so a sweep shares one config.
 struct EwcConfig {
-  std::string fisher = "sum";      // sum | replace | online | separate: how task Fishers combine
-  double online_decay = 1.0;       // γ of online EWC: F ← γ·F + F_k
-  bool regularize_critic = false;  // also anchor the critic (importance (∂V/∂φ)²)
-  double lambda = 30.0;            // strength λ (Eq. 12) when experiment.lambda is empty (sweep, seeds 100-109)
+  std::string fisher = "sum";            // sum | replace | online | separate: how task Fishers combine
+  std::string estimate = "monte_carlo";  // monte_carlo (one a ~ π per state, the paper's) | analytic
+  double online_decay = 1.0;             // γ of online EWC: F ← γ·F + F_k
+  bool regularize_critic = false;        // also anchor the critic (importance (∂V/∂φ)²)
+  double lambda = 30.0;                  // strength λ (Eq. 12) when experiment.lambda is empty (sweep, seeds 100-109)
 };
 
 inline void describe(ConfigVisitor& v, EwcConfig& c) {
@@ -22,6 +23,12 @@ inline void describe(ConfigVisitor& v, EwcConfig& c) {
            "combining task Fishers: sum (F+F_k), replace (F_k), online (γF+F_k), separate",
            false,
            {"sum", "replace", "online", "separate"}});
+  v.field({"estimate",
+           &c.estimate,
+           "the Fisher per state: monte_carlo ((∂ log π(a|s)/∂θ)² at one a ~ π, the paper's) or analytic (the "
+           "Gaussian's exact Σ_d (∂μ_d/∂θ)²/σ_d², and 2 for each log σ)",
+           false,
+           {"monte_carlo", "analytic"}});
   v.field({"online_decay", &c.online_decay, "γ of fisher: online, in [0, 1]"});
   v.field({"regularize_critic", &c.regularize_critic, "also anchor the critic, with importance (∂V/∂φ)²"});
 }

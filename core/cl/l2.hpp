@@ -1,6 +1,7 @@
 #pragma once
-// L2 (Continual World's baseline): λ·Σ(θ − θ*)² toward the parameters after the latest task,
-// every regularized parameter equally important.
+// L2 (Continual World's baseline): λ·Σ Ω(θ − θ*)² toward the parameters after the latest task,
+// every regularized parameter equally important: Ω = k after k tasks with `l2.combine: add`
+// (Continual World's, whose penalty sums λ over the tasks seen), Ω = 1 with `replace`.
 #include "core/cl/method_configs.hpp"
 #include "core/cl/quadratic_penalty.hpp"
 

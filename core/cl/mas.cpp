@@ -27,9 +27,10 @@ Eigen::VectorXf mas_importance(const ActorCritic<float>& network, const Eigen::V
 }
 
 void Mas::end_task(const TaskEnd& task) {
-  const Eigen::VectorXf omega =
-      mas_importance(task.network, task.parameters, task.final_rollout_states, config_.regularize_critic);
+  const Eigen::VectorXf omega = mas_importance(task.network, task.parameters,
+                                               sample_.columns(task.final_rollout_states), config_.regularize_critic);
   consolidate(omega.head(regularized_count(task.network, config_.regularize_critic)), task.parameters, Combine::add);
+  sample_.clear();
 }
 
 }  // namespace otec

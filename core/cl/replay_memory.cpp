@@ -37,7 +37,9 @@ std::vector<NamedVector> ReplayMemory::state(const std::string& name) const {
 }
 
 void ReplayMemory::restore(const std::vector<NamedVector>& state, const std::string& name) {
-  if (state.empty()) return;
+  const bool present =
+      std::any_of(state.begin(), state.end(), [&](const NamedVector& v) { return v.name == name + "_layout"; });
+  if (!present) return;
   const Eigen::VectorXf& layout = state_vector(state, name + "_layout");
   const Eigen::VectorXf& flat = state_vector(state, name + "_memory");
   const auto rows = layout.size() == 3 ? static_cast<Eigen::Index>(layout[0]) : 0;

@@ -136,6 +136,7 @@ void validate_learning(const Config& c, const ConfigCheck& check) {
                     std::to_string(e.transition_steps));
   const ConsolidationConfig& cl = c.cl;
   check.require(cl.consolidate_every >= 1, "cl.consolidate_every", "must be positive");
+  check.require(cl.importance_sample >= 1, "cl.importance_sample", "must be at least 1");
   check.require(cl.detector.delta >= 0 && std::isfinite(cl.detector.delta), "cl.detector.delta",
                 "must be a finite number ≥ 0 (°C), got " + format_double(cl.detector.delta));
   check.require(cl.detector.threshold > 0 && std::isfinite(cl.detector.threshold), "cl.detector.threshold",

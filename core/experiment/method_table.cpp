@@ -24,6 +24,12 @@ void require_fraction(const ConfigCheck& check, const char* key, double value) {
   check.require(value >= 0 && value <= 1, key, "must lie in [0, 1]");
 }
 
+// What a method estimates importance on or remembers (cl.task_sample), for run `s`.
+TaskSampleMode task_sampling(const Config& c) { return parse_task_sample_mode(c.cl.task_sample); }
+TaskSample importance_sample(const RunSpec& s, const Config& c) {
+  return {task_sampling(c), c.cl.importance_sample, static_cast<std::uint64_t>(s.seed)};
+}
+
 void validate_controllers(const Config& c, const ConfigCheck& check) {
   check.require(c.controllers.esc_step > 0 && c.controllers.esc_step < 1, "controllers.esc_step",
                 "must lie in (0, 1), got " + format_double(c.controllers.esc_step));
@@ -40,7 +46,7 @@ std::vector<MethodInfo> penalty_methods() {
        .meaning = "λ·Σ F(θ − θ*)², F the diagonal Fisher (paper Eq. 11-12)",
        .strength = [](const Config& c) { return c.ewc.lambda; },
        .regularizer = [](const RunSpec& s, const Config& c) -> std::unique_ptr<Regularizer> {
-         return std::make_unique<Ewc>(s.lambda, c.ewc);
+         return std::make_unique<Ewc>(s.lambda, c.ewc, importance_sample(s, c));
        },
        .validate =
            [](const Config& c, const ConfigCheck& check) {
@@ -57,7 +63,8 @@ std::vector<MethodInfo> penalty_methods() {
          online.fisher = "online";
          online.online_decay = c.online_ewc.decay;
          online.regularize_critic = c.online_ewc.regularize_critic;
-         return std::make_unique<Ewc>(s.lambda, online);
+         online.estimate = c.online_ewc.estimate;
+         return std::make_unique<Ewc>(s.lambda, online, importance_sample(s, c));
        },
        .validate =
            [](const Config& c, const ConfigCheck& check) {
@@ -90,7 +97,7 @@ std::vector<MethodInfo> penalty_methods() {
        .meaning = "λ·Σ Ω(θ − θ*)², Ω = mean |∂(‖μ‖² + ‖log σ‖²)/∂θ|, summed over tasks",
        .strength = [](const Config& c) { return c.mas.lambda; },
        .regularizer = [](const RunSpec& s, const Config& c) -> std::unique_ptr<Regularizer> {
-         return std::make_unique<Mas>(s.lambda, c.mas);
+         return std::make_unique<Mas>(s.lambda, c.mas, importance_sample(s, c));
        },
        .validate = [](const Config& c,
                       const ConfigCheck& check) { require_strength(check, "mas.lambda", c.mas.lambda); }},
@@ -120,8 +127,8 @@ std::vector<MethodInfo> other_methods() {
        .meaning = "λ·mean ‖μ(s) − μ*(s)‖² + ‖log σ − log σ*‖² on a memory minibatch of past states",
        .strength = [](const Config& c) { return c.bc.lambda; },
        .regularizer = [](const RunSpec& s, const Config& c) -> std::unique_ptr<Regularizer> {
-         return std::make_unique<BehaviourCloning>(s.lambda, c.bc, static_cast<std::uint64_t>(s.seed),
-                                                   c.ppo.batch_size);
+         return std::make_unique<BehaviourCloning>(s.lambda, c.bc, static_cast<std::uint64_t>(s.seed), c.ppo.batch_size,
+                                                   task_sampling(c));
        },
        .validate =
            [](const Config& c, const ConfigCheck& check) {
@@ -133,7 +140,7 @@ std::vector<MethodInfo> other_methods() {
        .section = "agem",
        .meaning = "PPO gradient projected not to raise the actor's loss on past transitions",
        .regularizer = [](const RunSpec& s, const Config& c) -> std::unique_ptr<Regularizer> {
-         return std::make_unique<Agem>(c.agem, c.ppo, static_cast<std::uint64_t>(s.seed));
+         return std::make_unique<Agem>(c.agem, c.ppo, static_cast<std::uint64_t>(s.seed), task_sampling(c));
        },
        .validate =
            [](const Config& c, const ConfigCheck& check) {

@@ -256,7 +256,8 @@ RunResult run_protocol(const Config& config, const ExperimentData& data, const R
   long task_steps = 0;
   const std::unique_ptr<TaskStrategy> strategy = method_info(spec.method).strategy(config, data, tasks, j);
   const auto consolidate = [&](PpoAgent& agent) {
-    // Algorithm 1, lines 16–17: the Fisher on the final rollout, then θ* ← θ.
+    // Algorithm 1, lines 16–17: the Fisher on the task's sample (the final rollout in the
+    // paper's cl.task_sample), then θ* ← θ.
     regularizer->end_task(
         {agent.network(), agent.parameters(), agent.buffer().observations, agent.fisher_rng(), &agent.buffer()});
     regularizer->set_strength(schedule->consolidate(result.run_steps, j));
@@ -277,6 +278,7 @@ RunResult run_protocol(const Config& config, const ExperimentData& data, const R
         result.run_steps += done - task_steps;
         task_steps = done;
         take_served(stream, data, before, schedule ? &*schedule : nullptr, result.online);
+        if (regularizer != nullptr) regularizer->observe_rollout(agent.buffer());
         if (config.experiment.train_stats) {
           const double penalty = regularizer != nullptr ? regularizer->penalty(agent.parameters()) : 0.0;
           result.updates.push_back({j, result.run_steps, agent.last_update(), penalty});

@@ -49,6 +49,9 @@ class Regularizer {
   // A run resumed from a checkpoint between two consolidations (restore() done): continue the
   // current segment from `task.parameters` without starting a new one.
   virtual void resume(const TaskStart& /*task*/) {}
+  // After each rollout's update, with its observations, actions, log-probabilities and
+  // advantages (the methods that sample the whole task take their columns here).
+  virtual void observe_rollout(const RolloutBuffer& /*rollout*/) {}
   // Whether after_step wants every optimizer step (PPO then keeps the minibatch's own gradient).
   virtual bool observes_steps() const { return false; }
   // After each optimizer step: the minibatch's PPO gradient (before the method's term and the
