@@ -56,6 +56,18 @@ struct AgemConfig {
   int memory_per_task = 256;  // transitions kept of each task (cl.task_sample)
 };
 
+// `packnet`: PackNet (Mallya & Lazebnik 2018): per task a share of the free actor weights, pruned by
+// magnitude, retrained, then frozen; each task evaluated with its own mask.
+struct PackNetConfig {
+  double retrain_fraction = 0.1;  // share of each task's env steps (whole rollouts) that retrain the kept weights
+};
+
+inline void describe(ConfigVisitor& v, PackNetConfig& c) {
+  v.field({"retrain_fraction", &c.retrain_fraction,
+           "share of each task's env steps, at its end, that retrain the kept weights after pruning (whole rollouts; "
+           "Continual World's 0.1), in [0, 1)"});
+}
+
 inline void describe(ConfigVisitor& v, BcConfig& c) {
   v.field({"lambda", &c.lambda, "strength λ of ppo_bc when experiment.lambda is empty"});
   v.field({"memory_per_task", &c.memory_per_task,

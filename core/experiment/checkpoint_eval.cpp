@@ -6,6 +6,7 @@
 
 #include "core/common/errors.hpp"
 #include "core/common/format.hpp"
+#include "core/experiment/method_table.hpp"
 
 namespace otec {
 namespace {
@@ -61,8 +62,20 @@ std::vector<double> evaluate_checkpoint(const Checkpoint& checkpoint, const Conf
   PpoAgent agent(checkpoint.observation_size, checkpoint.network, config.ppo,
                  static_cast<std::uint64_t>(checkpoint.seed));
   agent.parameters() = checkpoint.parameters;
-  if (plant != nullptr && config.env.is_open_cycle()) *plant = evaluate_plant_all(agent, data, config.env);
-  return evaluate_all(agent, data, config.env);
+  // A task-aware method (PackNet) evaluates each regime with its task's parameters, from its state.
+  std::unique_ptr<Regularizer> method =
+      make_regularizer({checkpoint.method, checkpoint.lambda, checkpoint.seed}, config);
+  std::vector<std::size_t> tasks;
+  if (method != nullptr && method->task_aware()) {
+    method->restore(checkpoint.method_state);
+    for (const std::string& name : checkpoint.task_order) tasks.push_back(data.index_of(name));
+    method->resume({agent.network(), agent.parameters(), tasks.size(), tasks.size()});
+  } else {
+    method.reset();
+  }
+  const TaskMasks masks{method.get(), &tasks, static_cast<std::size_t>(checkpoint.task_index)};
+  if (plant != nullptr && config.env.is_open_cycle()) *plant = evaluate_plant_all(agent, data, config.env, masks);
+  return evaluate_all(agent, data, config.env, masks);
 }
 
 }  // namespace otec

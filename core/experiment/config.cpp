@@ -35,6 +35,7 @@ void describe(ConfigVisitor& v, Config& c) {
   v.section("si", "Synaptic Intelligence (ppo_si)", [&c](ConfigVisitor& s) { describe(s, c.si); });
   v.section("bc", "behaviour-cloning replay (ppo_bc)", [&c](ConfigVisitor& s) { describe(s, c.bc); });
   v.section("agem", "A-GEM gradient projection (ppo_agem)", [&c](ConfigVisitor& s) { describe(s, c.agem); });
+  v.section("packnet", "PackNet's masks (ppo_packnet)", [&c](ConfigVisitor& s) { describe(s, c.packnet); });
   v.section("cl", "when regularizers consolidate and how strongly (docs/experiments.md)",
             [&c](ConfigVisitor& s) { describe(s, c.cl); });
   v.section("controllers", "classical supervisory controllers (design_point, extremum_seeking, model_based)",

@@ -32,6 +32,7 @@ struct Config {
   SiConfig si;
   BcConfig bc;
   AgemConfig agem;
+  PackNetConfig packnet;
   ConsolidationConfig cl;
   ControllerConfig controllers;
   ExperimentConfig experiment;

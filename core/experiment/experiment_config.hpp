@@ -38,7 +38,7 @@ inline void describe(ConfigVisitor& v, ExperimentConfig& c) {
   v.field({"seeds", &c.seeds, "seeds of the runs (init, action noise, minibatch order)"});
   v.field({"methods", &c.methods,
            "methods to run: ppo, ppo_ewc, ppo_online_ewc, ppo_l2, ppo_l2_init, ppo_mas, ppo_si, ppo_bc, ppo_agem, "
-           "single_task, multitask (otec-crl train --help)"});
+           "ppo_packnet, single_task, multitask, the controllers (otec-crl config --methods)"});
   v.field({"lambda", &c.lambda,
            "strengths λ of the regularized methods, one run set per value; [] = each method's own <section>.lambda"});
   v.field({"ablation_lambda", &c.ablation_lambda, "λ values `ablate` sweeps (Table V)"});

@@ -1,17 +1,21 @@
 #include "core/experiment/method_table.hpp"
 
+#include <algorithm>
+
 #include "core/cl/agem.hpp"
 #include "core/cl/behaviour_cloning.hpp"
 #include "core/cl/ewc.hpp"
 #include "core/cl/l2.hpp"
 #include "core/cl/l2_init.hpp"
 #include "core/cl/mas.hpp"
+#include "core/cl/packnet.hpp"
 #include "core/cl/si.hpp"
 #include "core/common/errors.hpp"
 #include "core/common/format.hpp"
 #include "core/experiment/config.hpp"
 #include "core/experiment/config_check.hpp"
 #include "core/experiment/controller_run.hpp"
+#include "core/experiment/protocol.hpp"
 
 namespace otec {
 namespace {
@@ -145,6 +149,22 @@ std::vector<MethodInfo> other_methods() {
        .validate =
            [](const Config& c, const ConfigCheck& check) {
              check.require(c.agem.memory_per_task >= 1, "agem.memory_per_task", "must be at least 1");
+           }},
+      {.name = "ppo_packnet",
+       .display = "PPO+PackNet",
+       .section = "packnet",
+       .meaning = "actor weights shared out by magnitude pruning, frozen per task; each task evaluated with its mask "
+                  "(task-aware)",
+       .regularizer = [](const RunSpec& /*s*/, const Config& c) -> std::unique_ptr<Regularizer> {
+         return std::make_unique<PackNet>(c.packnet, protocol_of(c).steps_per_task);
+       },
+       .validate =
+           [](const Config& c, const ConfigCheck& check) {
+             require_fraction(check, "packnet.retrain_fraction", c.packnet.retrain_fraction);
+             check.require(c.packnet.retrain_fraction < 1, "packnet.retrain_fraction", "must be below 1");
+             const auto& m = c.experiment.methods;
+             check.require(c.cl.at_boundaries() || std::find(m.begin(), m.end(), "ppo_packnet") == m.end(),
+                           "cl.consolidate", "must be boundary for ppo_packnet: it packs one task per known boundary");
            }},
       {.name = "single_task",
        .display = "single-task",

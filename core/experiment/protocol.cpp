@@ -104,11 +104,30 @@ const char* run_status_name(RunStatus status) {
   return "unknown";
 }
 
-std::vector<double> evaluate_all(const PpoAgent& agent, const ExperimentData& data, const EnvConfig& env) {
+namespace {
+
+Eigen::MatrixXf regime_actions(const PpoAgent& agent, const ExperimentData& data, std::size_t regime,
+                               const TaskMasks& masks) {
+  const Eigen::MatrixXf& observations = data.eval[regime].observations;
+  if (masks.method == nullptr || !masks.method->task_aware() || masks.tasks == nullptr) {
+    return agent.deterministic_actions(observations);
+  }
+  for (std::size_t j = std::min(masks.current + 1, masks.tasks->size()); j-- > 0;) {
+    if ((*masks.tasks)[j] != regime) continue;
+    if (j == masks.current) break;
+    return agent.deterministic_actions(observations, masks.method->task_parameters(j, agent.parameters()));
+  }
+  return agent.deterministic_actions(observations);
+}
+
+}  // namespace
+
+std::vector<double> evaluate_all(const PpoAgent& agent, const ExperimentData& data, const EnvConfig& env,
+                                 const TaskMasks& masks) {
   std::vector<double> rewards;
   rewards.reserve(data.eval.size());
   for (std::size_t k = 0; k < data.eval.size(); ++k) {
-    const double r = mean_reward(data.eval[k], agent.deterministic_actions(data.eval[k].observations), env);
+    const double r = mean_reward(data.eval[k], regime_actions(agent, data, k, masks), env);
     if (!std::isfinite(r)) {
       throw NumericalError("non-finite evaluation reward on " + data.regimes[k].config.name);
     }
@@ -117,11 +136,12 @@ std::vector<double> evaluate_all(const PpoAgent& agent, const ExperimentData& da
   return rewards;
 }
 
-std::vector<PlantMeans> evaluate_plant_all(const PpoAgent& agent, const ExperimentData& data, const EnvConfig& env) {
+std::vector<PlantMeans> evaluate_plant_all(const PpoAgent& agent, const ExperimentData& data, const EnvConfig& env,
+                                           const TaskMasks& masks) {
   std::vector<PlantMeans> out;
   out.reserve(data.eval.size());
-  for (const auto& split : data.eval) {
-    out.push_back(mean_plant_output(split, agent.deterministic_actions(split.observations), env));
+  for (std::size_t k = 0; k < data.eval.size(); ++k) {
+    out.push_back(mean_plant_output(data.eval[k], regime_actions(agent, data, k, masks), env));
   }
   return out;
 }
@@ -190,7 +210,7 @@ void restore_protocol_state(const std::string& text, RegimeStream& stream, Conso
 
 // A resumed run's results so far, with the agent, the regularizer, the stream and the schedule
 // put back as they were after its last completed task.
-RunResult resume_run(const ResumePoint& resume, const RunSpec& spec, RegimeStream& stream,
+RunResult resume_run(const ResumePoint& resume, const RunSpec& spec, std::size_t task_count, RegimeStream& stream,
                      ConsolidationSchedule* schedule, PpoAgent& agent, Regularizer* regularizer) {
   RunResult result = resume.history;
   resume.restore(agent, regularizer);
@@ -204,7 +224,7 @@ RunResult resume_run(const ResumePoint& resume, const RunSpec& spec, RegimeStrea
   if (schedule != nullptr) {
     result.consolidations = schedule->events();
     regularizer->set_strength(schedule->strength());
-    regularizer->resume({agent.network(), agent.parameters()});
+    regularizer->resume({agent.network(), agent.parameters(), result.rewards.size(), task_count});
   }
   return result;
 }
@@ -248,7 +268,7 @@ RunResult run_protocol(const Config& config, const ExperimentData& data, const R
   if (regularizer != nullptr) schedule.emplace(config.cl, spec.lambda, boundary_distances(config, data, tasks));
   std::unique_ptr<PpoAgent> owner = fresh_agent();
   if (resume != nullptr)
-    result = resume_run(*resume, spec, stream, schedule ? &*schedule : nullptr, *owner, regularizer);
+    result = resume_run(*resume, spec, tasks.size(), stream, schedule ? &*schedule : nullptr, *owner, regularizer);
   result.spec = spec;
   result.tasks = tasks;
   const long interval = config.experiment.eval_interval > 0 ? config.experiment.eval_interval : config.ppo.n_steps;
@@ -258,6 +278,7 @@ RunResult run_protocol(const Config& config, const ExperimentData& data, const R
   const auto consolidate = [&](PpoAgent& agent) {
     // Algorithm 1, lines 16–17: the Fisher on the task's sample (the final rollout in the
     // paper's cl.task_sample), then θ* ← θ.
+    regularizer->constrain(agent.parameters());
     regularizer->end_task(
         {agent.network(), agent.parameters(), agent.buffer().observations, agent.fisher_rng(), &agent.buffer()});
     regularizer->set_strength(schedule->consolidate(result.run_steps, j));
@@ -270,33 +291,37 @@ RunResult run_protocol(const Config& config, const ExperimentData& data, const R
       if (strategy->fresh_agent(j)) owner = fresh_agent();
       PpoAgent& agent = *owner;
       const bool boundaries = config.cl.at_boundaries();
+      const TaskMasks masks{regularizer, &tasks, j};
       if (regularizer != nullptr && (boundaries || result.run_steps == 0)) {
-        regularizer->start_task({agent.network(), agent.parameters()});
+        regularizer->start_task({agent.network(), agent.parameters(), j, tasks.size()});
       }
       const auto after_rollout = [&](long done) {
         const long before = result.run_steps;
         result.run_steps += done - task_steps;
         task_steps = done;
         take_served(stream, data, before, schedule ? &*schedule : nullptr, result.online);
-        if (regularizer != nullptr) regularizer->observe_rollout(agent.buffer());
+        if (regularizer != nullptr) {
+          regularizer->observe_rollout(agent.buffer());
+          regularizer->constrain(agent.parameters());
+        }
         if (config.experiment.train_stats) {
           const double penalty = regularizer != nullptr ? regularizer->penalty(agent.parameters()) : 0.0;
           result.updates.push_back({j, result.run_steps, agent.last_update(), penalty});
         }
         if (result.run_steps - result.last_eval >= interval) {
-          result.curve.push_back({j, result.run_steps, evaluate_all(agent, data, config.env)});
+          result.curve.push_back({j, result.run_steps, evaluate_all(agent, data, config.env, masks)});
           result.last_eval = result.run_steps;
         }
         if (schedule && regularizer != nullptr && !boundaries && schedule->due(result.run_steps)) {
           consolidate(agent);
-          regularizer->start_task({agent.network(), agent.parameters()});
+          regularizer->start_task({agent.network(), agent.parameters(), j, tasks.size()});
         }
         if (observer.stop_requested()) throw RunInterrupted();
       };
       strategy->train_task(agent, j, stream, regularizer, after_rollout);
       if (schedule && boundaries) consolidate(agent);
-      result.rewards.push_back(evaluate_all(agent, data, config.env));
-      if (config.env.is_open_cycle()) result.plant.push_back(evaluate_plant_all(agent, data, config.env));
+      result.rewards.push_back(evaluate_all(agent, data, config.env, masks));
+      if (config.env.is_open_cycle()) result.plant.push_back(evaluate_plant_all(agent, data, config.env, masks));
       if (observer.task_done) {
         observer.task_done(
             {spec, j, data.regimes[tasks[j]].config.name, task_steps, result.rewards.back(), agent, regularizer, result,

@@ -140,10 +140,21 @@ inline std::size_t cycle_of(std::size_t j, std::size_t task_count, int passes) {
   return j / (task_count / static_cast<std::size_t>(passes)) + 1;
 }
 
+// Which parameters each regime is evaluated with: the agent's own, or, for a task-aware method
+// (PackNet), the method's for the last position ≤ `current` of `tasks` that trained the regime
+// (the agent's own for the current position and for regimes not trained yet).
+struct TaskMasks {
+  const Regularizer* method = nullptr;
+  const std::vector<std::size_t>* tasks = nullptr;
+  std::size_t current = 0;
+};
+
 // Mean per-step reward of the deterministic policy on each regime's eval split.
-std::vector<double> evaluate_all(const PpoAgent& agent, const ExperimentData& data, const EnvConfig& env);
+std::vector<double> evaluate_all(const PpoAgent& agent, const ExperimentData& data, const EnvConfig& env,
+                                 const TaskMasks& masks = {});
 // The open-cycle plant's mean output under the deterministic policy on each regime's eval split.
-std::vector<PlantMeans> evaluate_plant_all(const PpoAgent& agent, const ExperimentData& data, const EnvConfig& env);
+std::vector<PlantMeans> evaluate_plant_all(const PpoAgent& agent, const ExperimentData& data, const EnvConfig& env,
+                                           const TaskMasks& masks = {});
 
 // (R − R_random) / (R_oracle − R_random): 0 for random controls, 1 for the oracle.
 double normalized_score(double reward, double oracle, double random);

@@ -148,6 +148,7 @@ UpdateStats PpoAgent::update(Regularizer* regularizer) {
                              " in the PPO update");
       }
       adam_.step(params_, grads_, clip_scale(stats.grad_norm, max_norm));  // clip_grad_norm_ then Adam
+      if (regularizer != nullptr) regularizer->constrain(params_);
       if (observes_steps) regularizer->after_step(task_grads_, params_);
       ++stats.minibatches;
     }
@@ -186,10 +187,15 @@ template void PpoAgent::train_task(OtecEnv&, long, Regularizer*, const std::func
 template void PpoAgent::train_task(RegimeStream&, long, Regularizer*, const std::function<void(long)>&, bool);
 
 Eigen::MatrixXf PpoAgent::deterministic_actions(const Eigen::Ref<const Eigen::MatrixXf>& observations) const {
+  return deterministic_actions(observations, params_);
+}
+
+Eigen::MatrixXf PpoAgent::deterministic_actions(const Eigen::Ref<const Eigen::MatrixXf>& observations,
+                                                const Eigen::VectorXf& parameters) const {
   if (!evaluation_ws_ || evaluation_ws_->activations.front().cols() < observations.cols()) {
     evaluation_ws_.emplace(network_.actor().shape(), observations.cols());
   }
-  Eigen::MatrixXf actions = network_.actor().forward(params_.data(), observations, *evaluation_ws_);
+  Eigen::MatrixXf actions = network_.actor().forward(parameters.data(), observations, *evaluation_ws_);
   if (network_.squashed()) actions = actions.array().tanh().matrix();
   return actions;
 }

@@ -93,6 +93,9 @@ class PpoAgent {
   // The deterministic policy's actions (act × n) for observations (obs × n): the mean, or
   // tanh of it for the squashed policy.
   Eigen::MatrixXf deterministic_actions(const Eigen::Ref<const Eigen::MatrixXf>& observations) const;
+  // The same with other parameters of this network (a task-aware method's per-task parameters).
+  Eigen::MatrixXf deterministic_actions(const Eigen::Ref<const Eigen::MatrixXf>& observations,
+                                        const Eigen::VectorXf& parameters) const;
 
  private:
   float value_of(const float* observation);

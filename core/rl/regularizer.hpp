@@ -19,6 +19,8 @@ namespace otec {
 struct TaskStart {
   const ActorCritic<float>& network;
   const Eigen::VectorXf& parameters;  // what the task's training starts from
+  std::size_t task = 0;               // its position in the training order
+  std::size_t tasks = 1;              // the training order's length
 };
 
 // What a method may look at when a task ends.
@@ -52,6 +54,15 @@ class Regularizer {
   // After each rollout's update, with its observations, actions, log-probabilities and
   // advantages (the methods that sample the whole task take their columns here).
   virtual void observe_rollout(const RolloutBuffer& /*rollout*/) {}
+  // After every optimizer step, after each rollout and at each task's end before end_task: a
+  // method that holds parameters fixed (PackNet) writes them back here.
+  virtual void constrain(Eigen::Ref<Eigen::VectorXf> /*parameters*/) {}
+  // A task-aware method evaluates each task with parameters of its own (PackNet: the task's
+  // mask); `slot` is the position in the training order that last trained the task.
+  virtual bool task_aware() const { return false; }
+  virtual Eigen::VectorXf task_parameters(std::size_t /*slot*/, const Eigen::VectorXf& parameters) const {
+    return parameters;
+  }
   // Whether after_step wants every optimizer step (PPO then keeps the minibatch's own gradient).
   virtual bool observes_steps() const { return false; }
   // After each optimizer step: the minibatch's PPO gradient (before the method's term and the

@@ -130,6 +130,8 @@ bc:
   memory_per_task: 256
 agem:
   memory_per_task: 256
+packnet:
+  retrain_fraction: 0.1
 cl:
   consolidate: "boundary"
   consolidate_every: 3072

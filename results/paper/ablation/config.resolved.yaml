@@ -134,6 +134,8 @@ bc:
   loss: "mse"
 agem:
   memory_per_task: 256
+packnet:
+  retrain_fraction: 0.1
 cl:
   consolidate: "boundary"
   consolidate_every: 3072

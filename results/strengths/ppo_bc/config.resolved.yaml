@@ -104,6 +104,8 @@ bc:
   memory_per_task: 256
 agem:
   memory_per_task: 256
+packnet:
+  retrain_fraction: 0.1
 experiment:
   timesteps_per_task: 3000
   seeds: [100, 101, 102, 103, 104, 105, 106, 107, 108, 109]
