@@ -35,8 +35,8 @@ TEST_CASE("PackNet's masks are disjoint and share the actor's weights out task b
   REQUIRE(run.result.status == RunStatus::complete);
   const Eigen::VectorXf& owner = run.packnet().owner();
   const ActorCritic<float> net(4, run.config.network);
-  std::vector<long> kept(5, 0);
   for (const DenseLayer& layer : net.actor().shape().layers()) {
+    std::vector<long> kept(5, 0);
     for (Eigen::Index i = 0; i < layer.out * layer.in; ++i) {
       const float o = owner[layer.weight_offset + i];
       REQUIRE(o == std::floor(o));  // one task per weight: the masks cannot overlap
@@ -45,14 +45,14 @@ TEST_CASE("PackNet's masks are disjoint and share the actor's weights out task b
       ++kept[static_cast<std::size_t>(o)];
     }
     for (Eigen::Index i = 0; i < layer.out; ++i) CHECK(owner[layer.bias_offset + i] == 1);  // the first task's
+    // Equal shares in every layer: task t keeps 1/(4 − t) of the layer's weights free then.
+    long free = layer.out * layer.in;
+    for (std::size_t t = 1; t <= 3; ++t) {
+      CHECK(kept[t] == free / static_cast<long>(5 - t));
+      free -= kept[t];
+    }
+    CHECK(kept[4] == free);
   }
-  // Equal shares: task t keeps 1/(4 − t) of what is free then.
-  long free = kept[1] + kept[2] + kept[3] + kept[4];
-  for (std::size_t t = 1; t <= 3; ++t) {
-    CHECK(kept[t] == free / static_cast<long>(5 - t));
-    free -= kept[t];
-  }
-  CHECK(kept[4] == free);
   // log σ and the critic are nobody's.
   CHECK(owner.segment(net.log_std_offset(), kActionSize).isZero());
   CHECK(owner.tail(owner.size() - net.critic_offset()).isZero());

@@ -18,6 +18,7 @@ void PackNet::layout(const ActorCritic<float>& network, Eigen::Index size) {
   for (const DenseLayer& layer : network.actor().shape().layers()) {
     for (Eigen::Index i = 0; i < layer.out * layer.in; ++i) weights_.push_back(layer.weight_offset + i);
     for (Eigen::Index i = 0; i < layer.out; ++i) biases_.push_back(layer.bias_offset + i);
+    layer_ends_.push_back(weights_.size());
   }
 }
 
@@ -70,24 +71,28 @@ void PackNet::constrain(Eigen::Ref<Eigen::VectorXf> parameters) {
 }
 
 void PackNet::prune(Eigen::Ref<Eigen::VectorXf> parameters) {
-  std::vector<Eigen::Index> free;
-  for (Eigen::Index i : weights_) {
-    if (owner_[i] == 0.0F) free.push_back(i);
-  }
   const std::size_t left = slots_ > static_cast<std::size_t>(slot_) ? slots_ - static_cast<std::size_t>(slot_) : 1;
-  const std::size_t keep = left <= 1 ? free.size() : free.size() / left;
   // The largest |θ| (ties: the lower index) are kept: a strict order, so the same bits on any machine.
   const auto larger = [&parameters](Eigen::Index a, Eigen::Index b) {
     const float x = std::abs(parameters[a]), y = std::abs(parameters[b]);
     return x != y ? x > y : a < b;
   };
-  std::nth_element(free.begin(), free.begin() + static_cast<std::ptrdiff_t>(keep), free.end(), larger);
   const auto current = static_cast<float>(slot_ + 1);
-  for (std::size_t k = 0; k < free.size(); ++k) {
-    if (k < keep) {
-      owner_[free[k]] = current;
-    } else {
-      parameters[free[k]] = 0.0F;
+  std::size_t begin = 0;
+  for (std::size_t end : layer_ends_) {
+    std::vector<Eigen::Index> free;
+    for (std::size_t k = begin; k < end; ++k) {
+      if (owner_[weights_[k]] == 0.0F) free.push_back(weights_[k]);
+    }
+    begin = end;
+    const std::size_t keep = left <= 1 ? free.size() : free.size() / left;
+    std::nth_element(free.begin(), free.begin() + static_cast<std::ptrdiff_t>(keep), free.end(), larger);
+    for (std::size_t k = 0; k < free.size(); ++k) {
+      if (k < keep) {
+        owner_[free[k]] = current;
+      } else {
+        parameters[free[k]] = 0.0F;
+      }
     }
   }
   pruned_ = true;

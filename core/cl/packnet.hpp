@@ -1,8 +1,9 @@
 #pragma once
 // PackNet (Mallya & Lazebnik 2018), as Continual World runs it: the actor's weights are shared
 // out among the tasks. Task t trains the weights no earlier task kept; at the rollout where
-// `retrain_fraction` of its env steps remain it keeps the largest 1/(T − t) of them by magnitude
-// (T tasks in the training order; the last keeps all that are left), sets the others to zero
+// `retrain_fraction` of its env steps remain it keeps, layer by layer, the largest 1/(T − t) of
+// them by magnitude (T tasks in the training order; the last keeps all that are left; per layer,
+// as the paper prunes, since the output layer's weights are far smaller), sets the others to zero
 // and retrains the kept ones alone; at its end they are frozen. The actor's biases train on the
 // first task only, as in the paper; log σ and the critic are not masked (deterministic
 // evaluation does not read them). Frozen weights are written back after every optimizer step,
@@ -46,6 +47,7 @@ class PackNet final : public Regularizer {
   PackNetConfig config_;
   long prune_at_;                               // env steps into a task after which it prunes
   std::vector<Eigen::Index> weights_, biases_;  // the actor's weight and bias entries
+  std::vector<std::size_t> layer_ends_;         // weights_[layer_ends_[l - 1], layer_ends_[l]) is layer l
   Eigen::VectorXf owner_;
   std::vector<Eigen::Index> held_;  // entries written back after every step
   Eigen::VectorXf held_values_;     // their values (in held_'s order)
