@@ -15,7 +15,7 @@ void agem_project(Eigen::Ref<Eigen::VectorXf> gradient, const Eigen::Ref<const E
 Agem::Agem(const AgemConfig& config, const PpoConfig& ppo, std::uint64_t seed, TaskSampleMode sampling)
     // The actor's PPO loss: the clipped surrogate and the entropy term, no value loss.
     : config_(config),
-      coefficients_{ppo.clip_range, 0.0, ppo.ent_coef, true, false},
+      coefficients_{ppo.clip_range, 0.0, ppo.ent_coef, true, false, kAgemMaxLogRatio},
       batch_(ppo.batch_size),
       memory_(seed),
       sample_(sampling, config.memory_per_task, seed) {}

@@ -19,6 +19,10 @@
 
 namespace otec {
 
+// The cap on log π − log π_old in the reference loss: transitions of earlier tasks under a
+// policy that has moved since can have ratios beyond a float's range (e^88).
+inline constexpr double kAgemMaxLogRatio = 20.0;
+
 // The projection itself: g unchanged when g·g_ref ≥ 0, else its component against g_ref removed.
 void agem_project(Eigen::Ref<Eigen::VectorXf> gradient, const Eigen::Ref<const Eigen::VectorXf>& reference);
 

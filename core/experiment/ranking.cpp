@@ -227,7 +227,9 @@ std::string ranking_table(const ResultSet& set) {
     const double cw = forward_transfer_of_means(*g);
     row.push_back(std::isnan(cw) ? kDash : format_fixed(cw, 3));
     if (plant) {
-      const std::vector<double> shares = plant_shares(*g, set);
+      // single_task has no agent trained through every task: its last agent knows the last task only.
+      const std::vector<double> shares =
+          method_info(g->method).one_agent ? plant_shares(*g, set) : std::vector<double>{};
       row.push_back(shares.empty() ? kDash : interval_cell(shares, 1, 100.0) + " %");
     }
     row.push_back(holm_cell(find_row(rows, "vs_ppo", "A", *g)));

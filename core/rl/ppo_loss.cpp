@@ -37,6 +37,7 @@ PpoLossTerms PpoLoss<Scalar>::evaluate(const Scalar* params, const PpoMinibatch<
   Scalar d_log_std[kActionSize] = {};
   Scalar clipped = 0, kl = 0, sum_log_prob = 0;
   const bool squashed = network_.squashed();
+  const auto max_log_ratio = static_cast<Scalar>(c.max_log_ratio);
   // d(ent_coef·(−H))/d log π per sample: the squashed policy's H is −mean log π.
   const Scalar entropy_weight = squashed ? static_cast<Scalar>(c.ent_coef) * scale : Scalar(0);
   for (Eigen::Index i = 0; i < n; ++i) {
@@ -44,7 +45,7 @@ PpoLossTerms PpoLoss<Scalar>::evaluate(const Scalar* params, const PpoMinibatch<
     const Scalar* mu = mean.col(i).data();
     const Scalar lp = squashed ? squashed_gaussian_log_prob(a, mu, log_std, kActionSize)
                                : gaussian_log_prob(a, mu, log_std, kActionSize);
-    const Scalar log_ratio = lp - batch.old_log_probs[i];
+    const Scalar log_ratio = std::min(lp - batch.old_log_probs[i], max_log_ratio);
     const Scalar ratio = std::exp(log_ratio);
     kl += (ratio - Scalar(1)) - log_ratio;
     sum_log_prob += lp;

@@ -6,6 +6,7 @@
 // closed form; for the tanh-squashed policy, which has none, −mean log π(a|s) over the
 // minibatch's actions (SB3's and SAC's estimate).
 #include <Eigen/Dense>
+#include <limits>
 
 #include "core/rl/actor_critic.hpp"
 
@@ -28,6 +29,10 @@ struct PpoCoefficients {
   double ent_coef = 0.0;
   bool normalize_advantage = true;
   bool value = true;  // the critic's loss and gradient too (A-GEM's reference wants the actor's loss alone)
+  // Cap on log π − log π_old. PPO's own minibatches never come near it (their ratios stay within a
+  // few ε of 1); A-GEM's reference loss on transitions of earlier tasks can meet ratios that
+  // overflow a float, and only the direction of its gradient is used.
+  double max_log_ratio = std::numeric_limits<double>::infinity();
 };
 
 struct PpoLossTerms {
