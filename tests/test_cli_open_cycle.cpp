@@ -179,6 +179,9 @@ TEST_CASE("checkpoints of earlier writers still read, and eval of the final ones
   std::size_t files = 0, fixtures = 0;
   for (const fs::path& set : sets) {
     INFO(set.string());
+    // A run that failed (a diverging method) keeps its checkpoints to resume from, but has no
+    // rows in the CSVs: such a results set cannot be checked row by row.
+    if (fs::exists(set / "runs.csv") && slurp(set / "runs.csv").find(",failed,") != std::string::npos) continue;
     const std::vector<std::string> rows = lines(slurp(set / "rewards.csv"));
     for (const auto& file : fs::recursive_directory_iterator(set / "checkpoints")) {
       if (file.path().extension() != ".nc") continue;

@@ -257,3 +257,28 @@ TEST_CASE("A-GEM's reference gradient is ∇ of the actor's PPO loss on the memo
   }
   CHECK(dot > 0.99 * norms);  // the same direction, not its opposite
 }
+
+TEST_CASE("A-GEM's reference loss stays finite on transitions the policy has moved far from", "[cl][agem]") {
+  const Config config = load_config(kSmoke);
+  const ActorCritic<float> net(4, config.network);
+  Eigen::VectorXf params(net.parameter_count());
+  Rng init(3);
+  net.initialize(params.data(), config.network.log_std_init, init);
+  const Eigen::Index n = 8;
+  Eigen::MatrixXf states = Eigen::MatrixXf::Random(4, n), actions = Eigen::MatrixXf::Random(kActionSize, n);
+  // log π_old of −200: the ratio e^(log π + 200) overflows a float.
+  const Eigen::VectorXf old_log_probs = Eigen::VectorXf::Constant(n, -200.0F);
+  Eigen::VectorXf advantages(n), returns = Eigen::VectorXf::Zero(n);
+  for (Eigen::Index i = 0; i < n; ++i) advantages[i] = i % 2 == 0 ? -1.0F : 0.5F;
+  const PpoMinibatch<float> batch{states, actions, old_log_probs, advantages, returns};
+  PpoLoss<float> loss(net, n);
+  PpoCoefficients uncapped{config.ppo.clip_range, 0.0, config.ppo.ent_coef, true, false};
+  PpoCoefficients capped = uncapped;
+  capped.max_log_ratio = kAgemMaxLogRatio;
+  Eigen::VectorXf g_uncapped = Eigen::VectorXf::Zero(params.size()), g_capped = g_uncapped;
+  loss.evaluate(params.data(), batch, uncapped, g_uncapped.data());
+  loss.evaluate(params.data(), batch, capped, g_capped.data());
+  CHECK_FALSE(g_uncapped.allFinite());  // what stopped A-GEM's runs
+  CHECK(g_capped.allFinite());
+  CHECK(g_capped.norm() > 0);
+}

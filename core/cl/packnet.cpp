@@ -65,12 +65,12 @@ void PackNet::observe_rollout(const RolloutBuffer& rollout) {
   if (!pruned_ && steps_ >= prune_at_) prune_pending_ = true;
 }
 
-void PackNet::constrain(Eigen::Ref<Eigen::VectorXf> parameters) {
+void PackNet::constrain(Eigen::VectorXf& parameters) {
   if (prune_pending_) prune(parameters);
   for (std::size_t k = 0; k < held_.size(); ++k) parameters[held_[k]] = held_values_[static_cast<Eigen::Index>(k)];
 }
 
-void PackNet::prune(Eigen::Ref<Eigen::VectorXf> parameters) {
+void PackNet::prune(Eigen::VectorXf& parameters) {
   const std::size_t left = slots_ > static_cast<std::size_t>(slot_) ? slots_ - static_cast<std::size_t>(slot_) : 1;
   // The largest |θ| (ties: the lower index) are kept: a strict order, so the same bits on any machine.
   const auto larger = [&parameters](Eigen::Index a, Eigen::Index b) {

@@ -28,7 +28,7 @@ class PackNet final : public Regularizer {
   void start_task(const TaskStart& task) override;
   void resume(const TaskStart& task) override;
   void observe_rollout(const RolloutBuffer& rollout) override;
-  void constrain(Eigen::Ref<Eigen::VectorXf> parameters) override;
+  void constrain(Eigen::VectorXf& parameters) override;
   void end_task(const TaskEnd& task) override;
   bool task_aware() const override { return true; }
   Eigen::VectorXf task_parameters(std::size_t slot, const Eigen::VectorXf& parameters) const override;
@@ -42,7 +42,7 @@ class PackNet final : public Regularizer {
   void layout(const ActorCritic<float>& network, Eigen::Index size);
   // Which entries are held, and at what, for the phase that starts now.
   void hold(const Eigen::Ref<const Eigen::VectorXf>& parameters);
-  void prune(Eigen::Ref<Eigen::VectorXf> parameters);
+  void prune(Eigen::VectorXf& parameters);
 
   PackNetConfig config_;
   long prune_at_;                               // env steps into a task after which it prunes

@@ -251,6 +251,13 @@ void take_served(RegimeStream& stream, const ExperimentData& data, long before, 
   stream.clear_log();
 }
 
+// The rollout just trained on, for the methods that sample the whole task, then the parameters
+// for those that hold some fixed (PackNet's pruning happens at a rollout's end).
+void observe_rollout(Regularizer& regularizer, PpoAgent& agent) {
+  regularizer.observe_rollout(agent.buffer());
+  regularizer.constrain(agent.parameters());
+}
+
 }  // namespace
 
 RunResult run_protocol(const Config& config, const ExperimentData& data, const RunSpec& spec,
@@ -300,10 +307,7 @@ RunResult run_protocol(const Config& config, const ExperimentData& data, const R
         result.run_steps += done - task_steps;
         task_steps = done;
         take_served(stream, data, before, schedule ? &*schedule : nullptr, result.online);
-        if (regularizer != nullptr) {
-          regularizer->observe_rollout(agent.buffer());
-          regularizer->constrain(agent.parameters());
-        }
+        if (regularizer != nullptr) observe_rollout(*regularizer, agent);
         if (config.experiment.train_stats) {
           const double penalty = regularizer != nullptr ? regularizer->penalty(agent.parameters()) : 0.0;
           result.updates.push_back({j, result.run_steps, agent.last_update(), penalty});

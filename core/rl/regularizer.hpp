@@ -56,7 +56,7 @@ class Regularizer {
   virtual void observe_rollout(const RolloutBuffer& /*rollout*/) {}
   // After every optimizer step, after each rollout and at each task's end before end_task: a
   // method that holds parameters fixed (PackNet) writes them back here.
-  virtual void constrain(Eigen::Ref<Eigen::VectorXf> /*parameters*/) {}
+  virtual void constrain(Eigen::VectorXf& /*parameters*/) {}
   // A task-aware method evaluates each task with parameters of its own (PackNet: the task's
   // mask); `slot` is the position in the training order that last trained the task.
   virtual bool task_aware() const { return false; }
