@@ -15,9 +15,12 @@ if(OTEC_SANITIZE OR OTEC_FUZZ)
   set(CMAKE_CXX_FLAGS_RELEASE "-O1 -DNDEBUG")  # fast enough to run the suite, still precise reports
 endif()
 
-option(OTEC_NATIVE "Compile for this machine's CPU (-march=native); OFF: the portable build" ON)
-# The portable build: one instruction-set level and no FMA contraction by the compiler, so the
-# binary and its results are the same on every x86-64 machine of that level (docs/development.md).
+# The default build is the reference build: one instruction-set level, so that the binary and
+# its results are the same on every x86-64 machine of that level (docs/development.md), with
+# the GEMM kernels chosen at run time (AVX-512 or AVX2, the same floats). OTEC_NATIVE=ON
+# compiles for this machine's CPU instead: its results are its own (the byte tests then compare
+# statistically).
+option(OTEC_NATIVE "Compile for this machine's CPU (-march=native) instead of the portable reference build" OFF)
 set(OTEC_PORTABLE_ARCH x86-64-v3 CACHE STRING "-march of the portable build (OTEC_NATIVE=OFF)")
 option(OTEC_WERROR "Treat compiler warnings as errors" OFF)
 option(OTEC_TESTS "Build the Catch2 test suite" ON)
@@ -42,11 +45,38 @@ endif()
 if(OTEC_NATIVE)
   target_compile_options(otec_warnings INTERFACE -march=native)
 else()
+  # No FMA contraction by the compiler: a fused multiply-add happens where the code asks for one.
   target_compile_options(otec_warnings INTERFACE -march=${OTEC_PORTABLE_ARCH} -ffp-contract=off)
   # Eigen sizes its GEMM blocks (and so the order of its sums) from the cache sizes CPUID
   # reports, which differ between machines and VMs of one level: fix them instead.
   target_compile_definitions(otec_warnings INTERFACE EIGEN_NO_CPUID EIGEN_DEFAULT_L1_CACHE_SIZE=32768
                                                      EIGEN_DEFAULT_L2_CACHE_SIZE=1048576 EIGEN_DEFAULT_L3_CACHE_SIZE=33554432)
+endif()
+# Eigen's fast √ (and 1/√) starts from the CPU's rsqrt estimate, whose bits differ between
+# processor designs (Intel's and AMD's tables are not the same): exact IEEE √ instead.
+target_compile_definitions(otec_warnings INTERFACE EIGEN_FAST_MATH=0)
+# Whether this build makes the committed results' bytes: the portable x86-64-v3 build at -O3 by
+# GCC 12 (the compiler decides what it inlines and folds). Other builds compare statistically.
+set(OTEC_REFERENCE_BUILD OFF)
+if(NOT OTEC_NATIVE AND OTEC_PORTABLE_ARCH STREQUAL "x86-64-v3" AND NOT OTEC_SANITIZE AND NOT OTEC_FUZZ
+   AND CMAKE_BUILD_TYPE STREQUAL "Release" AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU"
+   AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12 AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13
+   AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  set(OTEC_REFERENCE_BUILD ON)
+endif()
+if(OTEC_NATIVE)
+  set(OTEC_BUILD_LEVEL native)
+else()
+  set(OTEC_BUILD_LEVEL ${OTEC_PORTABLE_ARCH})
+endif()
+set(OTEC_SANITIZE_NOTE "")
+if(OTEC_SANITIZE OR OTEC_FUZZ)
+  set(OTEC_SANITIZE_NOTE ", sanitizers at -O1")
+endif()
+# Why a build cannot reproduce the committed bytes, in one line (empty for the reference build).
+set(OTEC_NOT_REFERENCE_BECAUSE "")
+if(NOT OTEC_REFERENCE_BUILD)
+  set(OTEC_NOT_REFERENCE_BECAUSE "this build (${OTEC_BUILD_LEVEL}, ${CMAKE_BUILD_TYPE}, ${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}, ${CMAKE_SYSTEM_PROCESSOR}${OTEC_SANITIZE_NOTE}) is not the reference build that made results/ (x86-64-v3, Release, GNU 12, x86_64)")
 endif()
 if(OTEC_FUZZ)
   # Every object is instrumented for coverage and the sanitizers; the fuzz targets add the driver.
@@ -65,18 +95,29 @@ elseif(OTEC_SANITIZE)
 endif()
 
 file(GLOB_RECURSE OTEC_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/core/*.cpp)
-# core/ as a static library `name`; the Python module links a position-independent second copy.
-function(otec_core_library name)
-  add_library(${name} STATIC ${OTEC_CORE_SOURCES})
-  target_include_directories(${name} PUBLIC ${CMAKE_SOURCE_DIR})
-  # Each run is single-threaded; runs are parallel. Eigen must not spawn threads of its own.
-  # EIGEN_RUNTIME_NO_MALLOC lets a test forbid heap allocation inside the update loop; the
-  # stack limit lets Eigen's GEMM keep its packing buffers (≤ 1 MiB) on the stack.
-  target_compile_definitions(${name} PUBLIC EIGEN_DONT_PARALLELIZE EIGEN_RUNTIME_NO_MALLOC
+# The GEMM kernel sets: each compiled for its instruction set whatever the build's level, and
+# called only where the CPU has it (core/nn/gemm.cpp).
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  set_source_files_properties(${CMAKE_SOURCE_DIR}/core/nn/gemm_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+  set_source_files_properties(${CMAKE_SOURCE_DIR}/core/nn/gemm_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f")
+endif()
+# core/ as one static library, compiled once for the CLI, the tests, the benchmarks and the
+# Python module: position-independent so that the module (a shared object) can link it too.
+# -fno-semantic-interposition lets GCC still inline and call directly within the library, as
+# it does without -fPIC (no symbol of core/ is meant to be replaced at load time).
+add_library(otec_core STATIC ${OTEC_CORE_SOURCES})
+set_target_properties(otec_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_options(otec_core PRIVATE -fno-semantic-interposition)
+target_include_directories(otec_core PUBLIC ${CMAKE_SOURCE_DIR})
+# Each run is single-threaded; runs are parallel. Eigen must not spawn threads of its own.
+# EIGEN_RUNTIME_NO_MALLOC lets a test forbid heap allocation inside the update loop; the
+# stack limit lets Eigen's GEMM keep its packing buffers (≤ 1 MiB) on the stack.
+target_compile_definitions(otec_core PUBLIC EIGEN_DONT_PARALLELIZE EIGEN_RUNTIME_NO_MALLOC
                                             EIGEN_STACK_ALLOCATION_LIMIT=1048576 OTEC_VERSION="${PROJECT_VERSION}")
-  target_link_libraries(${name} PUBLIC Eigen3::Eigen netCDF::netcdf spdlog::spdlog yaml-cpp otec_warnings)
-endfunction()
-otec_core_library(otec_core)
+target_compile_definitions(otec_core PRIVATE OTEC_BUILD_LEVEL="${OTEC_BUILD_LEVEL}"
+                                             OTEC_BUILD_FLAGS="${CMAKE_CXX_FLAGS_RELEASE}"
+                                             OTEC_REFERENCE_BUILD=$<BOOL:${OTEC_REFERENCE_BUILD}>)
+target_link_libraries(otec_core PUBLIC Eigen3::Eigen netCDF::netcdf spdlog::spdlog yaml-cpp otec_warnings)
 
 file(GLOB OTEC_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/*.cpp)
 add_executable(otec-crl ${OTEC_APP_SOURCES})
@@ -94,10 +135,6 @@ else()
   find_package(Python3 COMPONENTS Interpreter Development.Module NumPy)
   find_package(pybind11 CONFIG QUIET)
   if(Python3_FOUND AND Python3_NumPy_FOUND AND pybind11_FOUND)
-    # A shared object needs position-independent code, which costs the trainer ≈ 5 % (docs/performance.md):
-    # the CLI, tests and benchmarks keep the first copy.
-    otec_core_library(otec_core_pic)
-    set_target_properties(otec_core_pic PROPERTIES POSITION_INDEPENDENT_CODE ON)
     add_subdirectory(app/python)
     set(OTEC_PYTHON_MODULE ON)
   else()

@@ -1,5 +1,6 @@
 #include "app/checkpoint_staging.hpp"
 
+#include "core/common/atomic_file.hpp"
 #include "core/common/errors.hpp"
 
 namespace otec::app {
@@ -12,6 +13,7 @@ CheckpointStaging::CheckpointStaging(fs::path out, bool resume)
   if (!resume) fs::remove_all(staging_, ec);
   fs::create_directories(staging_, ec);
   if (ec) throw RunError("cannot create " + staging_.string() + ": " + ec.message());
+  sync_directory(out_);
   const fs::path final_dir = out_ / "checkpoints";
   if (!resume || !fs::exists(final_dir, ec)) return;
   for (const auto& entry : fs::recursive_directory_iterator(final_dir, ec)) {
@@ -52,6 +54,7 @@ void CheckpointStaging::commit() {
   }
   fs::rename(staging_, final_dir, ec);
   if (ec) throw RunError("cannot rename " + staging_.string() + " to " + final_dir.string() + ": " + ec.message());
+  sync_directory(out_);  // the two renames, before the old checkpoints go
   fs::remove_all(old, ec);
   committed_ = true;
 }

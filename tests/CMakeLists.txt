@@ -5,8 +5,15 @@ file(GLOB OTEC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(otec_tests ${OTEC_TEST_SOURCES})
 target_link_libraries(otec_tests PRIVATE otec_core Catch2::Catch2)
 target_compile_definitions(otec_tests PRIVATE OTEC_CRL_BIN="$<TARGET_FILE:otec-crl>"
-                                              OTEC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+                                              OTEC_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                                              OTEC_REFERENCE_BUILD=$<BOOL:${OTEC_REFERENCE_BUILD}>
+                                              OTEC_NOT_REFERENCE_BECAUSE="${OTEC_NOT_REFERENCE_BECAUSE}")
 add_dependencies(otec_tests otec-crl)
+# The durability test's LD_PRELOAD spy on fsync (no sanitizer: it is loaded into otec-crl).
+add_library(otec_fsync_spy MODULE fsync_spy.cpp)
+target_link_libraries(otec_fsync_spy PRIVATE ${CMAKE_DL_LIBS})
+target_compile_definitions(otec_tests PRIVATE OTEC_FSYNC_SPY="$<TARGET_FILE:otec_fsync_spy>")
+add_dependencies(otec_tests otec_fsync_spy)
 
 # Tests tagged [long] (the paper-sized runs) get the ctest label `long`; scripts/test.sh skips
 # them (-LE long), ctest --test-dir build -L long runs them.
@@ -16,13 +23,12 @@ catch_discover_tests(otec_tests TEST_SPEC "~[long]~[learning]~[paper]" EXTRA_ARG
 # Learning-quality runs (seconds here, minutes under the sanitizers, which skip them: -LE learning).
 catch_discover_tests(otec_tests TEST_SPEC "[learning]~[long]" EXTRA_ARGS -w NoTests PROPERTIES LABELS learning)
 catch_discover_tests(otec_tests TEST_SPEC "[long]" TEST_PREFIX "long:" EXTRA_ARGS -w NoTests PROPERTIES LABELS long)
-# configs/paper.yaml against the committed results/paper (bytes of the optimized build on this
-# machine's CPU; the sanitizer build at -O1 rounds differently and skips it: -LE paper).
-if(OTEC_NATIVE)
-  catch_discover_tests(otec_tests TEST_SPEC "[paper]~[long]" EXTRA_ARGS -w NoTests PROPERTIES LABELS paper)
-else()
-  add_test(NAME paper:committed_results COMMAND sh -c "echo 'skipped: results/ hold the bytes of the -march=native build; the portable build (OTEC_NATIVE=OFF) rounds differently'; exit 77")
-  set_tests_properties(paper:committed_results PROPERTIES LABELS paper SKIP_RETURN_CODE 77)
+# The regenerated results against the committed results/ (label `paper`): byte for byte in
+# the reference build, statistically in any other (tests/committed_results.hpp). The sanitizer
+# build at -O1 skips them (-LE paper): minutes of training under ASan would test nothing new.
+catch_discover_tests(otec_tests TEST_SPEC "[paper]~[long]" EXTRA_ARGS -w NoTests PROPERTIES LABELS paper)
+if(NOT OTEC_REFERENCE_BUILD)
+  message(STATUS "otec-crl: ${OTEC_NOT_REFERENCE_BECAUSE}: the tests compare results/ statistically")
 endif()
 
 # The documents against the code and the committed results: the results tables recomputed from
@@ -46,7 +52,8 @@ set_tests_properties(slurm:sweep_on_a_real_cluster PROPERTIES LABELS slurm SKIP_
 # build tree's package on PYTHONPATH. Without the module both report why and count as skipped.
 if(OTEC_PYTHON_MODULE)
   set(OTEC_PYTHON_TEST_ENV "PYTHONPATH=${CMAKE_BINARY_DIR}/python" "OTEC_CRL_BIN=$<TARGET_FILE:otec-crl>"
-                           "OTEC_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+                           "OTEC_SOURCE_DIR=${CMAKE_SOURCE_DIR}" "OTEC_REFERENCE_BUILD=$<BOOL:${OTEC_REFERENCE_BUILD}>"
+                           "OTEC_NOT_REFERENCE_BECAUSE=${OTEC_NOT_REFERENCE_BECAUSE}")
   add_test(NAME python:otec_crl_module COMMAND ${OTEC_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_otec_crl.py)
   # The parity script on the checkpoints of configs/paper.yaml's first seed (both methods).
   set(OTEC_PARITY_RUN ${CMAKE_CURRENT_BINARY_DIR}/python_parity_run)
@@ -56,7 +63,8 @@ if(OTEC_PYTHON_MODULE)
   add_test(NAME python:parity_with_eval_and_the_cpp_env
            COMMAND ${OTEC_PYTHON_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/python_parity.py --build ${CMAKE_BINARY_DIR}
                    --checkpoints ${OTEC_PARITY_RUN}/checkpoints)
-  # docs/python.md's example on the same checkpoints (the committed results/paper's seed 42).
+  # docs/python.md's example on the same checkpoints (the committed results/paper's seed 42 in
+  # the reference build; in another, the number eval gives for them).
   add_test(NAME python:readme_example
            COMMAND ${OTEC_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_readme_example.py
                    ${OTEC_PARITY_RUN}/checkpoints)

@@ -12,6 +12,7 @@
 #include "core/experiment/method_table.hpp"
 #include "core/experiment/metrics.hpp"
 #include "tests/cli_runner.hpp"
+#include "tests/committed_results.hpp"
 #include "tests/synthetic_netcdf.hpp"
 
 using otec::test::lines;
@@ -308,8 +309,7 @@ TEST_CASE("configs/methods.yaml reproduces the committed results/methods byte fo
   const std::string config = std::string(OTEC_SOURCE_DIR) + "/configs/methods.yaml";
   const fs::path committed = std::string(OTEC_SOURCE_DIR) + "/results/methods";
   REQUIRE(run_cli("-q train " + config + " --out " + dir.file("methods")).status == 0);
-  for (const char* file : otec::test::kResultFiles) {
-    INFO((committed / file).string() << " (regenerate with scripts/compare_methods.sh if a change is intended)");
-    CHECK(slurp(dir.path() / "methods" / file) == slurp(committed / file));
-  }
+  otec::test::check_against_committed(dir.path() / "methods", committed,
+                                      {std::begin(otec::test::kResultFiles), std::end(otec::test::kResultFiles)},
+                                      "regenerate with scripts/compare_methods.sh");
 }

@@ -7,6 +7,7 @@
 
 #include "core/common/csv_reader.hpp"
 #include "tests/cli_runner.hpp"
+#include "tests/committed_results.hpp"
 #include "tests/synthetic_netcdf.hpp"
 
 using otec::test::lines;
@@ -209,10 +210,8 @@ TEST_CASE("configs/nonstationary.yaml reproduces committed settings of results/n
     std::vector<std::string> files(std::begin(otec::test::kResultFiles), std::end(otec::test::kResultFiles));
     files.insert(files.end(), {"online_metrics.csv", "consolidations.csv"});
     if (std::string(name) == "detected_shift") files.emplace_back("detection.csv");
-    for (const auto& file : files) {
-      INFO((committed / name / file).string() << " (regenerate with scripts/reproduce_nonstationary.sh)");
-      CHECK(slurp(dir.path() / name / file) == slurp(committed / name / file));
-    }
+    otec::test::check_against_committed(dir.path() / name, committed / name, files,
+                                        "regenerate with scripts/reproduce_nonstationary.sh");
   }
 }
 

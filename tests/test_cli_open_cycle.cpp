@@ -9,6 +9,7 @@
 #include "core/common/format.hpp"
 #include "core/experiment/checkpoint.hpp"
 #include "tests/cli_runner.hpp"
+#include "tests/committed_results.hpp"
 #include "tests/synthetic_netcdf.hpp"
 
 using otec::test::lines;
@@ -139,10 +140,7 @@ TEST_CASE("configs/open_cycle.yaml reproduces the committed results/open_cycle b
   std::vector<std::string> files(std::begin(otec::test::kResultFiles), std::end(otec::test::kResultFiles));
   files.emplace_back("plant.csv");
   files.emplace_back("train_stats.csv");
-  for (const auto& file : files) {
-    INFO((committed / file).string() << " (regenerate with scripts/reproduce_open_cycle.sh if a change is intended)");
-    CHECK(slurp(dir.path() / "oc" / file) == slurp(committed / file));
-  }
+  otec::test::check_against_committed(dir.path() / "oc", committed, files, "regenerate with scripts/reproduce_open_cycle.sh");
 }
 
 TEST_CASE("one run of configs/open_cycle.yaml reproduces its rows of the committed results/open_cycle",
@@ -154,12 +152,13 @@ TEST_CASE("one run of configs/open_cycle.yaml reproduces its rows of the committ
   const fs::path committed = std::string(OTEC_SOURCE_DIR) + "/results/open_cycle";
   REQUIRE(run_cli("-q train " + config + " --methods ppo --seeds 42 --out " + dir.file("oc")).status == 0);
   for (const char* file : {"rewards.csv", "plant.csv", "learning_curves.csv", "train_stats.csv"}) {
-    INFO((committed / file).string() << " (regenerate with scripts/reproduce_open_cycle.sh if a change is intended)");
     std::vector<std::string> theirs;
     for (const auto& row : lines(slurp(committed / file))) {
       if (row.rfind("ppo,0,42,", 0) == 0 || row.rfind("method,", 0) == 0) theirs.push_back(row);
     }
-    CHECK(lines(slurp(dir.path() / "oc" / file)) == theirs);
+    otec::test::check_rows_against_committed(
+        lines(slurp(dir.path() / "oc" / file)), theirs,
+        (committed / file).string() + " (regenerate with scripts/reproduce_open_cycle.sh if a change is intended)");
   }
 }
 
@@ -204,6 +203,13 @@ TEST_CASE("checkpoints of earlier writers still read, and eval of the final ones
     const auto ev = run_cli("-q eval --checkpoints " + (set / "checkpoints").string() + " --out " + dir.file("ev"));
     INFO(ev.err);
     REQUIRE(ev.status == 0);
+    if (set.string().find("fixtures") != std::string::npos) {
+      // The fixtures' checkpoints were trained by an earlier build: eval's rows as this project's
+      // reference build computes them are kept beside them (evaluated.csv).
+      otec::test::check_rows_against_committed(lines(slurp(dir.path() / "ev/rewards.csv")),
+                                               lines(slurp(set / "evaluated.csv")), (set / "evaluated.csv").string());
+      continue;
+    }
     for (const char* name : {"rewards.csv", "plant.csv"}) {
       if (!fs::exists(set / name)) continue;
       INFO(name);

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "tests/cli_runner.hpp"
+#include "tests/committed_results.hpp"
 #include "tests/synthetic_netcdf.hpp"
 
 using otec::test::expect_input_error;
@@ -188,9 +189,8 @@ TEST_CASE("configs/paper.yaml reproduces the committed results/paper byte for by
   REQUIRE(run_cli("-q ablate " + paper + " --out " + dir.file("ablate")).status == 0);
   for (const auto& [ours, theirs] :
        {std::pair{dir.path() / "train", committed}, std::pair{dir.path() / "ablate", committed / "ablation"}}) {
-    for (const char* file : otec::test::kResultFiles) {
-      INFO((theirs / file).string() << " (regenerate with scripts/reproduce_paper.sh if a change is intended)");
-      CHECK(slurp(ours / file) == slurp(theirs / file));
-    }
+    otec::test::check_against_committed(ours, theirs,
+                                        {std::begin(otec::test::kResultFiles), std::end(otec::test::kResultFiles)},
+                                        "regenerate with scripts/reproduce_paper.sh");
   }
 }

@@ -303,3 +303,33 @@ TEST_CASE("bad command lines: status 2 and one line each", "[robustness][cli][er
   }
   CHECK(fs::is_empty(dir.path()));
 }
+
+TEST_CASE("every renamed or created name is followed by an fsync of its directory", "[robustness][durability]") {
+#if defined(__SANITIZE_ADDRESS__)
+  WARN("skipped under AddressSanitizer: its runtime must be the first library loaded, the fsync spy cannot be");
+  return;
+#endif
+  // An interposed fsync logs each directory synced; after a run, every file of the results and
+  // of the checkpoints has had its directory synced (after its rename), and so has the folder
+  // that holds `checkpoints` (after the staging folder's rename onto it).
+  TempDir dir;
+  const std::string log = dir.file("fsyncs.log");
+  const auto r = run_shell("LD_PRELOAD=" + std::string(OTEC_FSYNC_SPY) + " FSYNC_SPY_LOG=" + log + " " + kBin +
+                           " -q train " + kSmoke + " --methods ppo --seeds 1 --out " + dir.file("out"));
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  std::set<std::string> synced;
+  for (const auto& line : lines(slurp(log))) synced.insert(fs::weakly_canonical(line).string());
+  std::size_t files = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(dir.path() / "out")) {
+    if (!entry.is_regular_file() || entry.path().filename().string().rfind('.', 0) == 0) continue;
+    ++files;
+    INFO(entry.path().string());
+    // Checkpoints are written in the staging folder, which is then renamed to `checkpoints`.
+    fs::path parent = fs::relative(entry.path().parent_path(), dir.path() / "out");
+    if (*parent.begin() == "checkpoints") parent = ".checkpoints.partial" / fs::relative(parent, "checkpoints");
+    CHECK(synced.count(fs::weakly_canonical(dir.path() / "out" / parent).string()) == 1);
+  }
+  CHECK(files > 10);
+  CHECK(synced.count(fs::weakly_canonical(dir.path() / "out").string()) == 1);
+}

@@ -46,6 +46,20 @@ void write_file_atomically(const std::filesystem::path& target, const std::strin
     ::unlink(temp.c_str());
     fail("rename a temporary file onto", target, error);
   }
+  sync_directory(target.has_parent_path() ? target.parent_path() : std::filesystem::path("."));
+}
+
+void sync_directory(const std::filesystem::path& directory) {
+  const int fd = ::open(directory.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) fail("open the directory", directory, errno);
+  int result = 0;
+  do {
+    result = ::fsync(fd);
+  } while (result != 0 && errno == EINTR);
+  const int error = errno;
+  ::close(fd);
+  // Some file systems cannot sync a directory (EINVAL): their renames are as durable as they get.
+  if (result != 0 && error != EINVAL) fail("flush the directory", directory, error);
 }
 
 }  // namespace otec

@@ -446,8 +446,11 @@ void write_checkpoint(const std::filesystem::path& path, const Checkpoint& c) {
 std::filesystem::path CheckpointWriter::write(const Checkpoint& c) {
   const auto dir = directory_ / run_directory_name({c.method, c.lambda, c.seed});
   std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw RunError("cannot create " + dir.string() + ": " + ec.message());
+  if (!std::filesystem::exists(dir, ec)) {
+    std::filesystem::create_directories(dir, ec);
+    if (ec) throw RunError("cannot create " + dir.string() + ": " + ec.message());
+    sync_directory(directory_);  // the run's folder: its checkpoints' own syncs do not write it
+  }
   auto path = dir / checkpoint_file_name(c.trained_through, c.cycle);
   std::string bytes;
   {

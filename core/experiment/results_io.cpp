@@ -10,6 +10,7 @@
 #include "core/common/atomic_file.hpp"
 #include "core/common/csv_reader.hpp"
 #include "core/common/errors.hpp"
+#include "core/experiment/machine_record.hpp"
 #include "core/experiment/results_csv.hpp"
 
 namespace otec {
@@ -289,6 +290,7 @@ void write_result_files(const std::filesystem::path& out, const std::string& con
     if (data.protocol.passes > 1) write_file_atomically(out / "cycle_metrics.csv", cycle_metrics_csv(complete, data));
   }
   write_file_atomically(out / "runs.csv", runs_csv(runs));
+  write_file_atomically(out / "machine.yaml", machine_yaml());
 }
 
 }  // namespace otec

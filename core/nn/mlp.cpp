@@ -56,14 +56,15 @@ using ConstVectorMap = Eigen::Map<const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>
 template <typename Scalar>
 using VectorMap = Eigen::Map<Eigen::Matrix<Scalar, Eigen::Dynamic, 1>>;
 
-// The minibatch products: float through the kernels of core/nn/gemm (bit-identical to the
-// Eigen passes, faster), double — the finite-difference checks' precision — through Eigen.
+// The minibatch products: float through the kernels of core/nn/gemm (one fused chain per
+// element, the same floats on every CPU), double — the finite-difference checks' precision —
+// through Eigen.
 
 // z = w·x + bias, clamped at zero when `relu`.
 template <typename W, typename X, typename Z, typename Scalar>
-void affine(const W& w, const X& x, const Scalar* bias, bool relu, Z& z) {
+void affine(const W& w, const X& x, const Scalar* bias, bool relu, Z& z, GemmScratch& scratch) {
   if constexpr (std::is_same_v<Scalar, float>) {
-    product(w, x, z, {bias, relu});
+    product(w, x, z, {bias, relu}, &scratch);
   } else {
     z.noalias() = w * x;
     z.colwise() += ConstVectorMap<Scalar>(bias, z.rows());
@@ -115,9 +116,9 @@ auto Mlp<Scalar>::forward(const Scalar* params, const ConstMatrixRef& input, Mlp
     const bool hidden = l + 1 < layers.size();
     const bool relu = hidden && shape_.activation() == Activation::relu;
     if (l == 0) {
-      affine(w, input, b, relu, z);
+      affine(w, input, b, relu, z, ws.gemm_scratch);
     } else {
-      affine(w, ws.activations[l - 1].leftCols(batch), b, relu, z);
+      affine(w, ws.activations[l - 1].leftCols(batch), b, relu, z, ws.gemm_scratch);
     }
     if (hidden && !relu) z = z.array().tanh();
   }

@@ -24,8 +24,16 @@ def main(checkpoints):
         run = subprocess.run([sys.executable, "-c", block.group(1)], cwd=cwd, capture_output=True, text=True)
     assert run.returncode == 0, run.stderr
     printed = run.stdout.strip()
-    assert printed == claim.group(1), f"the example printed {printed!r}, the document says {claim.group(1)!r}"
-    with open(os.path.join(SOURCE, "results", "paper", "rewards.csv"), newline="") as f:
+    rewards = os.path.join(SOURCE, "results", "paper", "rewards.csv")
+    if os.environ.get("OTEC_REFERENCE_BUILD", "1") == "1":
+        assert printed == claim.group(1), f"the example printed {printed!r}, the document says {claim.group(1)!r}"
+    else:
+        # Another build trains other last digits: the example must print what eval gives for
+        # these checkpoints (the run's own rewards.csv), in the document's form.
+        print("not the reference build, so not the document's number:", os.environ.get("OTEC_NOT_REFERENCE_BECAUSE"))
+        assert printed.split()[:3] == claim.group(1).split()[:3], (printed, claim.group(1))
+        rewards = os.path.join(os.path.dirname(os.path.abspath(checkpoints)), "rewards.csv")
+    with open(rewards, newline="") as f:
         row = next(r for r in csv.DictReader(f) if (r["method"], r["lambda"], r["seed"], r["trained_through"],
                                                     r["task"]) == ("ppo_ewc", "5000", "42", "T4", "T2"))
     mean = float(printed.split()[3])
