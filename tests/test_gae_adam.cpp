@@ -69,8 +69,7 @@ namespace {
 
 // The definition Adam::step must reproduce: clip the whole gradient in place, then PyTorch's
 // rule over the whole vector (no blocks, no kernel): each moment β·m + (1 − β)·g as one fused
-// multiply-add of g, and the parameters as one Eigen expression (its vectorized √ where its
-// loop runs whole packets).
+// multiply-add of g, and the parameters as one Eigen expression (exact √).
 void reference_step(const AdamConfig& config, std::int64_t t, Eigen::Ref<Eigen::VectorXf> params, Eigen::VectorXf& m,
                     Eigen::VectorXf& v, Eigen::VectorXf g, float grad_scale) {
   if (grad_scale != 1.0F) g *= grad_scale;
@@ -96,24 +95,25 @@ bool same_bits(const Eigen::Ref<const Eigen::VectorXf>& a, const Eigen::Ref<cons
 TEST_CASE("Adam's step has the floats of clipping in place and the whole-vector expressions, bit for bit",
           "[nn][adam]") {
   const AdamConfig config{3e-4, 0.9, 0.999, 1e-5};
-  // Sizes: one packet, a packet and a float, across a block with a tail, the paper's
-  // networks (135,427 parameters); storage aligned, and parameters one float off alignment
-  // (Eigen's loops then take a scalar head, so the fast path must step aside).
+  // Sizes: one packet, a packet and a float, a tail, the paper's networks (135,427
+  // parameters); storage aligned, and parameters one float off alignment; every kernel set.
   const Eigen::Index size = GENERATE(Eigen::Index{16}, Eigen::Index{17}, Eigen::Index{4096 + 37}, Eigen::Index{135427});
   const int offset = GENERATE(0, 1);
   const float grad_scale = GENERATE(1.0F, 0.37F);
-  CAPTURE(size, offset, grad_scale);
+  const GemmPath path = GENERATE(GemmPath::scalar, GemmPath::avx2, GemmPath::avx512);
+  if (!gemm_path_supported(path)) return;
+  CAPTURE(size, offset, grad_scale, gemm_path_name(path));
   std::mt19937 rng(7);
   std::normal_distribution<float> normal(0.0F, 1.0F);
   Eigen::VectorXf storage(size + 1), expected_m = Eigen::VectorXf::Zero(size), expected_v = expected_m;
   for (auto& x : storage) x = normal(rng);
   Eigen::Map<Eigen::VectorXf> params(storage.data() + offset, size);
   Eigen::VectorXf expected = params;
-  Adam adam(config, size);
+  Adam adam(config, size, path);
   for (std::int64_t t = 1; t <= 3; ++t) {
     Eigen::VectorXf g(size);
     for (auto& x : g) x = 1e-2F * normal(rng);
-    g[0] = 0.0F;  // a zero second moment: Eigen's fast root flushes it to 0
+    g[0] = 0.0F;  // a zero second moment
     adam.step(params, g, grad_scale);
     // The reference runs on storage with the parameters' own alignment.
     Eigen::VectorXf shifted(size + 1);

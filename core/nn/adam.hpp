@@ -5,6 +5,8 @@
 #include <Eigen/Dense>
 #include <cstdint>
 
+#include "core/nn/gemm.hpp"
+
 namespace otec {
 
 struct AdamConfig {
@@ -16,7 +18,8 @@ struct AdamConfig {
 
 class Adam {
  public:
-  Adam(AdamConfig config, Eigen::Index size);
+  // `path`: the kernel set that runs the step (every set gives the same floats).
+  Adam(AdamConfig config, Eigen::Index size, GemmPath path = GemmPath::automatic);
   // One step on grads · grad_scale (the clipping factor, applied here so the gradient is
   // read once): moments, bias correction and parameters in one pass over the vectors.
   void step(Eigen::Ref<Eigen::VectorXf> params, const Eigen::Ref<const Eigen::VectorXf>& grads,
@@ -33,7 +36,7 @@ class Adam {
  private:
   AdamConfig config_;
   Eigen::VectorXf m_, v_;
-  Eigen::VectorXf scaled_;  // one block of the scaled gradient
+  GemmPath path_;
   std::int64_t t_ = 0;
 };
 

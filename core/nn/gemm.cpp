@@ -4,7 +4,7 @@
 #include <string>
 
 #include "core/common/errors.hpp"
-#include "core/nn/gemm_kernels.hpp"
+#include "core/nn/simd_kernels.hpp"
 
 namespace otec {
 
@@ -47,21 +47,6 @@ GemmPath choose_path() {
   throw InputError(std::string("OTEC_GEMM_KERNELS=") + named + ": not one of auto, scalar, avx2, avx512");
 }
 
-const gemm::Kernels& kernels(GemmPath path) {
-  static const gemm::Kernels scalar = gemm::scalar_kernels(), avx2 = gemm::avx2_kernels(),
-                             avx512 = gemm::avx512_kernels();
-  if (path == GemmPath::automatic) path = automatic_gemm_path();
-  if (!cpu_runs(path)) throw InputError(std::string("GEMM kernels ") + gemm_path_name(path) + ": this CPU cannot run them");
-  switch (path) {
-    case GemmPath::avx512:
-      return avx512;
-    case GemmPath::avx2:
-      return avx2;
-    default:
-      return scalar;
-  }
-}
-
 // d = sᵀ for s rows × cols (column stride lds), d column stride ldd, gated as d.
 void transpose(const gemm::Kernels& k, const float* s, Index rows, Index cols, Index lds, float* d, Index ldd,
                const float* gate = nullptr) {
@@ -87,10 +72,25 @@ void transposed_rhs(const ConstMatrixRefF& a, const ConstMatrixRefF& b, MatrixRe
     m.b = b.data(), m.b_depth = b.outerStride(), m.b_col = 1;
     m.c_row = 1, m.c_col = c.outerStride();
   }
-  kernels(path).multiply(m);
+  simd_kernels(path).multiply(m);
 }
 
 }  // namespace
+
+const gemm::Kernels& simd_kernels(GemmPath path) {
+  static const gemm::Kernels scalar = gemm::scalar_kernels(), avx2 = gemm::avx2_kernels(),
+                             avx512 = gemm::avx512_kernels();
+  if (path == GemmPath::automatic) path = automatic_gemm_path();
+  if (!cpu_runs(path)) throw InputError(std::string("SIMD kernels ") + gemm_path_name(path) + ": this CPU cannot run them");
+  switch (path) {
+    case GemmPath::avx512:
+      return avx512;
+    case GemmPath::avx2:
+      return avx2;
+    default:
+      return scalar;
+  }
+}
 
 bool gemm_path_supported(GemmPath path) { return cpu_runs(path); }
 
@@ -114,7 +114,7 @@ const char* gemm_path_name(GemmPath path) {
 
 void product(const ConstMatrixRefF& a, const ConstMatrixRefF& b, MatrixRefF c, const RowEpilogue& epilogue,
              GemmScratch* scratch, GemmPath path) {
-  const gemm::Kernels& k = kernels(path);
+  const gemm::Kernels& k = simd_kernels(path);
   const Index rows = a.rows(), depth = a.cols(), cols = b.cols();
   gemm::Multiply m;
   m.depth = depth;
@@ -150,7 +150,7 @@ void product_transposed_rhs(const ConstMatrixRefF& a, const ConstMatrixRefF& b, 
 
 void product_transposed_lhs(const ConstMatrixRefF& a, const ConstMatrixRefF& b, MatrixRefF c, GemmScratch& scratch,
                             const ReluGate& gate, GemmPath path) {
-  const gemm::Kernels& k = kernels(path);
+  const gemm::Kernels& k = simd_kernels(path);
   const Index rows = a.cols(), cols = b.cols(), depth = a.rows();
   gemm::Multiply m;
   m.depth = depth;
@@ -178,7 +178,7 @@ void product_transposed_lhs(const ConstMatrixRefF& a, const ConstMatrixRefF& b, 
     m.b = b.data(), m.b_depth = 1, m.b_col = b.outerStride();
     m.c = c.data(), m.c_row = 1, m.c_col = c.outerStride();
     m.gate_row = 1, m.gate_col = gate.stride;
-    kernels(GemmPath::scalar).multiply(m);
+    simd_kernels(GemmPath::scalar).multiply(m);
     return;
   }
   // cᵀ(j, i) = Σ_l bᵀ(j, l)·a(l, i): the lanes run along b's columns and a is read in place.

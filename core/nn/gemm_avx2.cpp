@@ -27,6 +27,10 @@ struct Avx2 {
   static V broadcast(float x) { return _mm256_set1_ps(x); }
   static V fma(V a, V b, V c) { return _mm256_fmadd_ps(a, b, c); }
   static V add(V a, V b) { return _mm256_add_ps(a, b); }
+  static V sub(V a, V b) { return _mm256_sub_ps(a, b); }
+  static V mul(V a, V b) { return _mm256_mul_ps(a, b); }
+  static V div(V a, V b) { return _mm256_div_ps(a, b); }
+  static V sqrt(V a) { return _mm256_sqrt_ps(a); }
   static V relu(V v) { return _mm256_max_ps(_mm256_setzero_ps(), v); }
   static V gated(V v, V g) { return _mm256_and_ps(_mm256_cmp_ps(g, _mm256_setzero_ps(), _CMP_GT_OQ), v); }
 };
@@ -66,14 +70,14 @@ void transpose(const Transpose& t) {
 
 }  // namespace
 
-Kernels avx2_kernels() { return {"avx2", &multiply<Avx2>, &transpose}; }
+Kernels avx2_kernels() { return {"avx2", &multiply<Avx2>, &transpose, &adam<Avx2>}; }
 
 }  // namespace otec::gemm
 
 #else
 
 namespace otec::gemm {
-Kernels avx2_kernels() { return {"avx2", nullptr, nullptr}; }
+Kernels avx2_kernels() { return {"avx2", nullptr, nullptr, nullptr}; }
 }  // namespace otec::gemm
 
 #endif

@@ -31,6 +31,10 @@ struct Avx512 {
   static V broadcast(float x) { return _mm512_set1_ps(x); }
   static V fma(V a, V b, V c) { return _mm512_fmadd_ps(a, b, c); }
   static V add(V a, V b) { return _mm512_add_ps(a, b); }
+  static V sub(V a, V b) { return _mm512_sub_ps(a, b); }
+  static V mul(V a, V b) { return _mm512_mul_ps(a, b); }
+  static V div(V a, V b) { return _mm512_div_ps(a, b); }
+  static V sqrt(V a) { return _mm512_sqrt_ps(a); }
   static V relu(V v) { return _mm512_max_ps(_mm512_setzero_ps(), v); }
   static V gated(V v, V g) { return _mm512_maskz_mov_ps(_mm512_cmp_ps_mask(g, _mm512_setzero_ps(), _CMP_GT_OQ), v); }
 };
@@ -78,14 +82,14 @@ void transpose(const Transpose& t) {
 
 }  // namespace
 
-Kernels avx512_kernels() { return {"avx512", &multiply<Avx512>, &transpose}; }
+Kernels avx512_kernels() { return {"avx512", &multiply<Avx512>, &transpose, &adam<Avx512>}; }
 
 }  // namespace otec::gemm
 
 #else
 
 namespace otec::gemm {
-Kernels avx512_kernels() { return {"avx512", nullptr, nullptr}; }
+Kernels avx512_kernels() { return {"avx512", nullptr, nullptr, nullptr}; }
 }  // namespace otec::gemm
 
 #endif

@@ -1,6 +1,6 @@
 #pragma once
-// The interface between core/nn/gemm (which chooses the operands' layout) and its SIMD
-// kernels, one set per instruction set, chosen at run time. Plain pointers and strides only:
+// The interface between core/nn (gemm, which chooses the operands' layout, and Adam) and their
+// SIMD kernels, one set per instruction set, chosen at run time. Plain pointers and strides only:
 // the AVX-512 set is compiled with AVX-512 enabled, so it must share no inline function
 // (Eigen, the standard library's algorithms) with the rest of the program, whose copy the
 // linker could otherwise take from it and run on a CPU without AVX-512.
@@ -46,10 +46,24 @@ struct Transpose {
   const float* gate = nullptr;
 };
 
+// One Adam step over `size` floats, each through the operations of Adam's definition in
+// order (core/nn/adam.cpp): g = g·scale when scaled; m = fma(g, keep1, b1·m);
+// v = fma(g·g, keep2, b2·v); θ = θ − (step_size·m) / (√v / root_bias2 + eps), √ exact.
+// Element-wise only, so every width gives the same floats.
+struct AdamStep {
+  const float* g = nullptr;
+  float scale = 1.0F;
+  bool scaled = false;
+  float *m = nullptr, *v = nullptr, *params = nullptr;
+  Index size = 0;
+  float b1 = 0, keep1 = 0, b2 = 0, keep2 = 0, step_size = 0, root_bias2 = 0, eps = 0;
+};
+
 struct Kernels {
   const char* name;  // "scalar", "avx2" or "avx512"
   void (*multiply)(const Multiply&);
   void (*transpose)(const Transpose&);
+  void (*adam)(const AdamStep&);
 };
 
 // One element at a time: any CPU.

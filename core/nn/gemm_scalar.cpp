@@ -18,6 +18,10 @@ struct Scalar {
   static V broadcast(float x) { return x; }
   static V fma(V a, V b, V c) { return __builtin_fmaf(a, b, c); }
   static V add(V a, V b) { return a + b; }
+  static V sub(V a, V b) { return a - b; }
+  static V mul(V a, V b) { return a * b; }
+  static V div(V a, V b) { return a / b; }
+  static V sqrt(V a) { return __builtin_sqrtf(a); }
   static V relu(V v) { return 0.0F > v ? 0.0F : v; }
   static V gated(V v, V g) { return g > 0.0F ? v : 0.0F; }
 };
@@ -26,6 +30,6 @@ void transpose(const Transpose& t) { transpose_elements(t, 0, 0); }
 
 }  // namespace
 
-Kernels scalar_kernels() { return {"scalar", &multiply<Scalar>, &transpose}; }
+Kernels scalar_kernels() { return {"scalar", &multiply<Scalar>, &transpose, &adam<Scalar>}; }
 
 }  // namespace otec::gemm

@@ -7,7 +7,8 @@
 // with several columns: as many chains as the registers hold with room for the operands),
 // kTallPackets (the tile of a matrix–vector product), and zero, load, load_first(p, n) (the
 // first n lanes, the rest 0), store, store_first, broadcast, fma(a, b, c) = a·b + c in one
-// rounding, add, relu (max(0, v) as _mm_max_ps(0, v)) and gated (v where g > 0, else +0).
+// rounding, add, sub, mul, div, sqrt (exact), relu (max(0, v) as _mm_max_ps(0, v)) and gated
+// (v where g > 0, else +0).
 #include "core/nn/gemm_kernels.hpp"
 
 namespace otec::gemm {
@@ -146,6 +147,35 @@ inline void transpose_elements(const Transpose& t, Index rows_done, Index cols_d
       const Index to = j + i * t.ldd;
       t.d[to] = t.gate == nullptr || t.gate[to] > 0.0F ? value : 0.0F;
     }
+  }
+}
+
+// Whole packets, then the last floats as one partial packet: the same operations on every float.
+template <class S>
+void adam(const AdamStep& a) {
+  using V = typename S::V;
+  const V b1 = S::broadcast(a.b1), keep1 = S::broadcast(a.keep1), b2 = S::broadcast(a.b2);
+  const V keep2 = S::broadcast(a.keep2), step_size = S::broadcast(a.step_size);
+  const V root_bias2 = S::broadcast(a.root_bias2), eps = S::broadcast(a.eps), scale = S::broadcast(a.scale);
+  for (Index i = 0; i < a.size; i += S::kLanes) {
+    const Index count = a.size - i < S::kLanes ? a.size - i : S::kLanes;
+    const bool whole = count == S::kLanes;
+    const auto load = [&](const float* p) { return whole ? S::load(p + i) : S::load_first(p + i, count); };
+    const auto store = [&](float* p, V x) {
+      if (whole) {
+        S::store(p + i, x);
+      } else {
+        S::store_first(p + i, x, count);
+      }
+    };
+    V g = load(a.g);
+    if (a.scaled) g = S::mul(g, scale);  // rounded to float first, as clipping in place was
+    const V m = S::fma(g, keep1, S::mul(b1, load(a.m)));
+    const V v = S::fma(S::mul(g, g), keep2, S::mul(b2, load(a.v)));
+    store(a.m, m);
+    store(a.v, v);
+    const V change = S::div(S::mul(step_size, m), S::add(S::div(S::sqrt(v), root_bias2), eps));
+    store(a.params, S::sub(load(a.params), change));
   }
 }
 
