@@ -10,6 +10,7 @@
 #include "core/common/format.hpp"
 #include "core/common/text_table.hpp"
 #include "core/experiment/checkpoint_eval.hpp"
+#include "core/experiment/machine_record.hpp"
 #include "core/experiment/results_csv.hpp"
 
 namespace otec::app {
@@ -55,6 +56,7 @@ int run_eval(const EvalOptions& options) {
   }
   write_file_atomically(out / "rewards.csv", csv);
   if (config.env.is_open_cycle()) write_file_atomically(out / "plant.csv", plant_csv);
+  write_file_atomically(out / "machine.yaml", machine_yaml());
   std::cout << "Deterministic average reward per step on each regime's eval split\n\n" << table.render();
   spdlog::info("evaluated {} checkpoint(s); wrote {}", checkpoints.size(), (out / "rewards.csv").string());
   return 0;
@@ -68,9 +70,9 @@ Command add_eval_command(CLI::App& app) {
   sub->add_option("--checkpoints", options->checkpoints, "checkpoint directory (e.g. results/paper/checkpoints)")
       ->required();
   sub->add_option("--config", options->config, "evaluate on this config's regimes (default: the run's own config)");
-  sub->add_option(
-      "--out", options->out,
-      "output directory for rewards.csv (and plant.csv for env.plant: open_cycle; default: <checkpoints>/../eval)");
+  sub->add_option("--out", options->out,
+                  "output directory for rewards.csv (and plant.csv for env.plant: open_cycle, and machine.yaml; "
+                  "default: <checkpoints>/../eval)");
   sub->add_flag("--all", options->all, "every task's checkpoint, not only each run's last");
   sub->add_flag("--force", options->force, "overwrite results already in --out");
   add_set_option(*sub, options->overrides);

@@ -32,7 +32,7 @@ for s in "${settings[@]}"; do
     --set network.distribution="$distribution" --set network.log_std_init="$log_std" --set ppo.gamma="$gamma" \
     --set experiment.timesteps_per_task="$steps" --set experiment.eval_interval=1000000000 >/dev/null
   mkdir -p "$out/$name"
-  cp "$work/$name/plant.csv" "$work/$name/config.resolved.yaml" "$out/$name/"
+  cp "$work/$name/plant.csv" "$work/$name/config.resolved.yaml" "$work/$name/machine.yaml" "$out/$name/"
   # Only each task's last update: the entropy and log σ where exploration ended.
   /usr/bin/python3 - "$work/$name/train_stats.csv" "$out/$name/last_updates.csv" <<'PY'
 import csv, sys

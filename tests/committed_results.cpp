@@ -1,15 +1,15 @@
 #include "tests/committed_results.hpp"
 
-#include <catch2/catch.hpp>
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <iostream>
 #include <map>
 #include <tuple>
 
-#include "tests/cli_runner.hpp"
 #include "core/common/csv_reader.hpp"
 #include "core/experiment/metrics.hpp"
+#include "tests/cli_runner.hpp"
 
 namespace otec::test {
 
@@ -69,12 +69,14 @@ SummaryComparison compare_summaries(const std::string& ours_text, const std::str
     }
     const std::size_t c = found->second;
     if (ours.text(r, mean).empty() || committed.text(c, mean).empty()) {
-      if (ours.text(r, mean).empty() != committed.text(c, mean).empty()) verdict.failure = "row " + key(ours, r) + ": a mean is blank in one file only";
+      if (ours.text(r, mean).empty() != committed.text(c, mean).empty())
+        verdict.failure = "row " + key(ours, r) + ": a mean is blank in one file only";
       continue;
     }
     const double m1 = ours.number(r, mean), m2 = committed.number(c, mean);
     const double v1 = ours.text(r, sd).empty() ? 0.0 : std::pow(ours.number(r, sd), 2) / ours.number(r, n);
-    const double v2 = committed.text(c, sd).empty() ? 0.0 : std::pow(committed.number(c, sd), 2) / committed.number(c, n);
+    const double v2 =
+        committed.text(c, sd).empty() ? 0.0 : std::pow(committed.number(c, sd), 2) / committed.number(c, n);
     ++verdict.rows;
     if (v1 + v2 == 0.0) {
       // No spread (one seed, or a quantity every seed shares): only rounding may separate them.
@@ -93,7 +95,8 @@ SummaryComparison compare_summaries(const std::string& ours_text, const std::str
     running = std::max(running, std::min(1.0, static_cast<double>(tests.size() - k) * tests[k].p));
     verdict.min_p_holm = std::min(verdict.min_p_holm, running);
     if (running < 0.01 && verdict.failure.empty()) {
-      verdict.failure = "row " + tests[k].row + " differs significantly (Holm-adjusted p " + std::to_string(running) + ")";
+      verdict.failure =
+          "row " + tests[k].row + " differs significantly (Holm-adjusted p " + std::to_string(running) + ")";
     }
   }
   return verdict;

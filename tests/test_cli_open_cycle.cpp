@@ -140,7 +140,8 @@ TEST_CASE("configs/open_cycle.yaml reproduces the committed results/open_cycle b
   std::vector<std::string> files(std::begin(otec::test::kResultFiles), std::end(otec::test::kResultFiles));
   files.emplace_back("plant.csv");
   files.emplace_back("train_stats.csv");
-  otec::test::check_against_committed(dir.path() / "oc", committed, files, "regenerate with scripts/reproduce_open_cycle.sh");
+  otec::test::check_against_committed(dir.path() / "oc", committed, files,
+                                      "regenerate with scripts/reproduce_open_cycle.sh");
 }
 
 TEST_CASE("one run of configs/open_cycle.yaml reproduces its rows of the committed results/open_cycle",

@@ -58,12 +58,12 @@ struct Shape {
 // gradients of depth 3 and 1, rollouts' single columns, an evaluation split of 884), every row
 // remainder of an 8- and a 16-lane vector and of the tiles, column remainders of the 6-column
 // tiles, deep and tiny products.
-const Shape kShapes[] = {
-    {256, 64, 256}, {256, 64, 4},  {256, 884, 256}, {3, 64, 256},  {1, 64, 256},  {3, 884, 256}, {256, 64, 3},
-    {256, 64, 1},   {256, 1, 256}, {256, 1, 4},     {3, 1, 256},   {1, 1, 256},   {3, 256, 64},  {1, 256, 64},
-    {256, 256, 64}, {256, 4, 64},  {255, 63, 257},  {17, 5, 33},   {7, 9, 11},    {1, 1, 1},     {2, 3, 0},
-    {64, 16, 2000}, {48, 7, 5},    {80, 1, 127},    {8016, 1, 13}, {33, 13, 6},   {15, 2, 9},    {23, 12, 4},
-    {31, 31, 31},   {96, 32, 80},  {129, 65, 3},    {5, 40, 17},   {16, 1, 1000}, {40, 130, 2}};
+const Shape kShapes[] = {{256, 64, 256}, {256, 64, 4}, {256, 884, 256}, {3, 64, 256},   {1, 64, 256},   {3, 884, 256},
+                         {256, 64, 3},   {256, 64, 1}, {256, 1, 256},   {256, 1, 4},    {3, 1, 256},    {1, 1, 256},
+                         {3, 256, 64},   {1, 256, 64}, {256, 256, 64},  {256, 4, 64},   {255, 63, 257}, {17, 5, 33},
+                         {7, 9, 11},     {1, 1, 1},    {2, 3, 0},       {64, 16, 2000}, {48, 7, 5},     {80, 1, 127},
+                         {8016, 1, 13},  {33, 13, 6},  {15, 2, 9},      {23, 12, 4},    {31, 31, 31},   {96, 32, 80},
+                         {129, 65, 3},   {5, 40, 17},  {16, 1, 1000},   {40, 130, 2}};
 
 std::vector<GemmPath> supported_paths() {
   std::vector<GemmPath> paths;
@@ -156,7 +156,8 @@ TEST_CASE("product_transposed_lhs, gated or not and with any scratch, is the can
       const MatrixXf expected = canonical(a.transpose(), b);
       const MatrixXf gated = (active.array() > 0.0F).select(expected, 0.0F);
       // Room for every path: both transposes, a's alone, none.
-      for (const auto& [rows, cols] : {std::pair{std::max(s.m, s.k), s.n}, std::pair{s.m, s.k}, std::pair{Index{0}, Index{0}}}) {
+      for (const auto& [rows, cols] :
+           {std::pair{std::max(s.m, s.k), s.n}, std::pair{s.m, s.k}, std::pair{Index{0}, Index{0}}}) {
         CAPTURE(rows, cols);
         GemmScratch scratch(rows, cols);
         MatrixXf got = MatrixXf::Constant(s.m, s.n, 7.0F);

@@ -304,32 +304,46 @@ TEST_CASE("bad command lines: status 2 and one line each", "[robustness][cli][er
   CHECK(fs::is_empty(dir.path()));
 }
 
-TEST_CASE("every renamed or created name is followed by an fsync of its directory", "[robustness][durability]") {
+TEST_CASE("every rename is followed by an fsync of the directory that holds the new name", "[robustness][durability]") {
 #if defined(__SANITIZE_ADDRESS__)
   WARN("skipped under AddressSanitizer: its runtime must be the first library loaded, the fsync spy cannot be");
   return;
 #endif
-  // An interposed fsync logs each directory synced; after a run, every file of the results and
-  // of the checkpoints has had its directory synced (after its rename), and so has the folder
-  // that holds `checkpoints` (after the staging folder's rename onto it).
+  // An interposed rename and fsync log what happens in order. A file's new name lives in its
+  // directory, so each output file (and the checkpoint folder renamed into place) must see
+  // its directory synced after its last rename, or a power loss could take the name back.
   TempDir dir;
   const std::string log = dir.file("fsyncs.log");
   const auto r = run_shell("LD_PRELOAD=" + std::string(OTEC_FSYNC_SPY) + " FSYNC_SPY_LOG=" + log + " " + kBin +
                            " -q train " + kSmoke + " --methods ppo --seeds 1 --out " + dir.file("out"));
   INFO(r.err);
   REQUIRE(r.status == 0);
-  std::set<std::string> synced;
-  for (const auto& line : lines(slurp(log))) synced.insert(fs::weakly_canonical(line).string());
+  const std::vector<std::string> events = lines(slurp(log));
+  const auto canonical = [](const std::string& p) { return fs::weakly_canonical(p).string(); };
+  // Whether `path` was renamed onto and its directory synced after the last such rename.
+  const auto durable = [&](const fs::path& path) {
+    const std::string name = canonical(path.string()), parent = canonical(path.parent_path().string());
+    long renamed = -1, synced = -1;
+    for (std::size_t e = 0; e < events.size(); ++e) {
+      const bool rename = events[e].rfind("rename ", 0) == 0, fsync = events[e].rfind("fsync ", 0) == 0;
+      if (rename && canonical(events[e].substr(7)) == name) renamed = static_cast<long>(e);
+      if (fsync && canonical(events[e].substr(6)) == parent) synced = static_cast<long>(e);
+    }
+    return renamed >= 0 && synced > renamed;
+  };
+  const fs::path out = dir.path() / "out";
   std::size_t files = 0;
-  for (const auto& entry : fs::recursive_directory_iterator(dir.path() / "out")) {
+  for (const auto& entry : fs::recursive_directory_iterator(out)) {
     if (!entry.is_regular_file() || entry.path().filename().string().rfind('.', 0) == 0) continue;
     ++files;
     INFO(entry.path().string());
-    // Checkpoints are written in the staging folder, which is then renamed to `checkpoints`.
-    fs::path parent = fs::relative(entry.path().parent_path(), dir.path() / "out");
-    if (*parent.begin() == "checkpoints") parent = ".checkpoints.partial" / fs::relative(parent, "checkpoints");
-    CHECK(synced.count(fs::weakly_canonical(dir.path() / "out" / parent).string()) == 1);
+    // Checkpoints are renamed into place in the staging folder, which is then renamed to `checkpoints`.
+    fs::path at_rename = entry.path();
+    const fs::path relative = fs::relative(entry.path(), out);
+    if (*relative.begin() == "checkpoints")
+      at_rename = out / ".checkpoints.partial" / fs::relative(relative, "checkpoints");
+    CHECK(durable(at_rename));
   }
   CHECK(files > 10);
-  CHECK(synced.count(fs::weakly_canonical(dir.path() / "out").string()) == 1);
+  CHECK(durable(out / "checkpoints"));
 }

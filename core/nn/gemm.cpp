@@ -54,8 +54,7 @@ void transpose(const gemm::Kernels& k, const float* s, Index rows, Index cols, I
 }
 
 // c (+)= a·bᵀ: along c's rows, or for a result of few rows along its columns, b's rows.
-void transposed_rhs(const ConstMatrixRefF& a, const ConstMatrixRefF& b, MatrixRefF& c, bool accumulate,
-                    GemmPath path) {
+void transposed_rhs(const ConstMatrixRefF& a, const ConstMatrixRefF& b, MatrixRefF& c, bool accumulate, GemmPath path) {
   gemm::Multiply m;
   m.depth = a.cols();
   m.c = c.data();
@@ -81,7 +80,8 @@ const gemm::Kernels& simd_kernels(GemmPath path) {
   static const gemm::Kernels scalar = gemm::scalar_kernels(), avx2 = gemm::avx2_kernels(),
                              avx512 = gemm::avx512_kernels();
   if (path == GemmPath::automatic) path = automatic_gemm_path();
-  if (!cpu_runs(path)) throw InputError(std::string("SIMD kernels ") + gemm_path_name(path) + ": this CPU cannot run them");
+  if (!cpu_runs(path))
+    throw InputError(std::string("SIMD kernels ") + gemm_path_name(path) + ": this CPU cannot run them");
   switch (path) {
     case GemmPath::avx512:
       return avx512;

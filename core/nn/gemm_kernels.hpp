@@ -18,8 +18,8 @@ namespace otec::gemm {
 using Index = std::ptrdiff_t;
 
 // C(i,j) for i < rows, j < cols: A(i,l) = a[i·a_row + l·a_depth] (a_row 1 for the vector
-// sets: the lanes run along i; any for the scalar one), B(l,j) = b[l·b_depth + j·b_col] (broadcast), C(i,j) = c[i·c_row + j·c_col] (written as
-// vectors when c_row is 1, element by element otherwise).
+// sets: the lanes run along i; any for the scalar one), B(l,j) = b[l·b_depth + j·b_col] (broadcast), C(i,j) = c[i·c_row
+// + j·c_col] (written as vectors when c_row is 1, element by element otherwise).
 struct Multiply {
   Index rows = 0, cols = 0, depth = 0;
   const float* a = nullptr;
@@ -28,7 +28,7 @@ struct Multiply {
   Index b_depth = 0, b_col = 0;
   float* c = nullptr;
   Index c_row = 1, c_col = 0;
-  bool accumulate = false;         // C + sum instead of sum
+  bool accumulate = false;          // C + sum instead of sum
   const float* row_bias = nullptr;  // then + row_bias[i]
   const float* col_bias = nullptr;  // then + col_bias[j]
   bool relu = false;                // then max(0, ·), as _mm_max_ps(0, x): NaN stays NaN

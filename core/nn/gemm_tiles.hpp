@@ -75,8 +75,7 @@ void tile(const Multiply& m, Index i, Index j, Index last) {
     }
   }
   for (int q = 0; q < NR; ++q)
-    for (int p = 0; p < P; ++p)
-      finish<S>(m, acc[p][q], i + kLanes * p, j + q, Partial && p == P - 1 ? last : kLanes);
+    for (int p = 0; p < P; ++p) finish<S>(m, acc[p][q], i + kLanes * p, j + q, Partial && p == P - 1 ? last : kLanes);
 }
 
 template <class S, int P, int NR>
