@@ -8,6 +8,7 @@
 
 #include "app/command.hpp"
 #include "core/common/errors.hpp"
+#include "core/nn/gemm.hpp"
 
 namespace {
 
@@ -30,7 +31,10 @@ int run(int argc, char** argv) {
   app.add_flag("-v,--verbose", verbose, "debug logging");
   app.add_flag("-q,--quiet", quiet, "warnings and errors only");
   app.require_subcommand(1);
-  app.footer("Exit status: 0 success, 1 a run failed, 2 bad input (file, key or flag).");
+  app.footer(
+      "Exit status: 0 success, 1 a run failed, 2 bad input (file, key or flag).\n"
+      "Environment: OTEC_GEMM_KERNELS=scalar|avx2|avx512 forces the products' kernel set (default: the fastest\n"
+      "this CPU runs; every set gives the same numbers). Each results folder's machine.yaml says which ran.");
 
   std::vector<otec::app::Command> commands;
   commands.push_back(otec::app::add_regimes_command(app));
@@ -64,6 +68,9 @@ int run(int argc, char** argv) {
   }
   setup_logging(verbose, quiet);
   try {
+    // Chosen once for the process; a bad OTEC_GEMM_KERNELS is an input error before any work.
+    spdlog::debug("kernels: {} (OTEC_GEMM_KERNELS to force scalar, avx2 or avx512)",
+                  otec::gemm_path_name(otec::automatic_gemm_path()));
     for (auto& command : commands) {
       if (command.subcommand->parsed()) return command.run();
     }

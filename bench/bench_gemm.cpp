@@ -46,9 +46,9 @@ void BM_Sgemm(benchmark::State& state) {
         break;
       case 1:
         if (eigen) {
-          weight_grad.noalias() += delta * a.transpose();
+          weight_grad.noalias() = delta * a.transpose();
         } else {
-          otec::product_add_transposed_rhs(delta, a, weight_grad, path);
+          otec::product_transposed_rhs(delta, a, weight_grad, path);  // written, as the trainer does
         }
         benchmark::DoNotOptimize(weight_grad.data());
         break;

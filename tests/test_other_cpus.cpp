@@ -42,3 +42,18 @@ TEST_CASE("under an emulated Haswell (no AVX-512) training gives this machine's 
   }
   CHECK(files >= 8);
 }
+
+TEST_CASE("OTEC_GEMM_KERNELS names a kernel set this CPU runs, or the command stops with status 2", "[cpu][cli]") {
+  otec::test::TempDir dir;
+  const std::string smoke = std::string(OTEC_SOURCE_DIR) + "/configs/smoke.yaml";
+  const std::string train = std::string(OTEC_CRL_BIN) + " -q train " + smoke + " --methods ppo --seeds 1 --out ";
+  otec::test::expect_input_error(run_shell("OTEC_GEMM_KERNELS=avx1024 " + train + dir.file("bad")),
+                                 "OTEC_GEMM_KERNELS=avx1024: not one of auto, scalar, avx2, avx512");
+  CHECK_FALSE(std::filesystem::exists(dir.path() / "bad"));
+  // The scalar set runs anywhere and gives the same bytes as the automatic choice.
+  REQUIRE(run_shell("OTEC_GEMM_KERNELS=scalar " + train + dir.file("scalar")).status == 0);
+  REQUIRE(run_cli("-q train " + smoke + " --methods ppo --seeds 1 --out " + dir.file("auto")).status == 0);
+  CHECK(slurp(dir.path() / "scalar/rewards.csv") == slurp(dir.path() / "auto/rewards.csv"));
+  CHECK(slurp(dir.path() / "scalar/learning_curves.csv") == slurp(dir.path() / "auto/learning_curves.csv"));
+  CHECK(slurp(dir.path() / "scalar/machine.yaml").find("gemm_kernels: scalar") != std::string::npos);
+}
