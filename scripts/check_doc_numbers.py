@@ -142,23 +142,38 @@ def methods_table():
     return lines
 
 
+def configured_strengths():
+    """Each method's λ as results/methods ran it (its config.resolved.yaml): the defaults."""
+    section, strengths = None, {}
+    with open(os.path.join(RESULTS, "methods", "config.resolved.yaml"), encoding="utf-8") as f:
+        for line in f:
+            if line and not line[0].isspace() and line.rstrip().endswith(":"):
+                section = line.strip()[:-1]
+            elif section and line.strip().startswith("lambda:"):
+                strengths.setdefault(section, line.split(":", 1)[1].strip())
+    return strengths
+
+
 def strengths_table():
-    """docs/methods.md: results/strengths/strengths.csv, each method's sweep and chosen λ."""
+    """docs/methods.md: results/strengths/strengths.csv, each method's sweep, its best λ and the default."""
     by_method = defaultdict(list)
     for r in rows("strengths", "strengths.csv"):
         by_method[r["method"]].append(r)
+    defaults = configured_strengths()
 
     def a(r):
         return f"{float(r['A_mean']):.4f} ± {float(r['A_std']):.4f}"
 
-    lines = ["| method | λ grid (and 0 = PPO) | default λ (best A) | A at the default | A at λ = 0 (PPO) | "
-             "A at the largest λ |", "|---|---|---|---|---|---|"]
+    lines = ["| method | λ grid (and 0 = PPO) | default λ | A at the default | best λ of this sweep (A) | "
+             "A at λ = 0 (PPO) | A at the largest λ |", "|---|---|---|---|---|---|---|"]
     for method in [m for m in METHOD_ORDER if m in by_method]:
         sweep = sorted(by_method[method], key=lambda r: float(r["lambda"]))
         best = next(r for r in sweep if r["best"] == "1")
+        default = next(r for r in sweep if float(r["lambda"]) == float(defaults[method.removeprefix("ppo_")]))
         zero = next(r for r in sweep if float(r["lambda"]) == 0)
         grid = ", ".join(r["lambda"] for r in sweep if float(r["lambda"]) != 0)
-        lines.append(f"| `{method}` | {grid} | **{best['lambda']}** | {a(best)} | {a(zero)} | "
+        best_cell = "the default" if best is default else f"{best['lambda']} ({a(best)})"
+        lines.append(f"| `{method}` | {grid} | **{default['lambda']}** | {a(default)} | {best_cell} | {a(zero)} | "
                      f"{a(sweep[-1])} (λ = {sweep[-1]['lambda']}) |")
     return lines
 

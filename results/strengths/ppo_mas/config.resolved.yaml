@@ -4,6 +4,11 @@ data:
     files: "/usr/share/ferret-vis/data/coads_climatology.cdf"
     variable: "SST"
   cold_water_temperature: 4.5
+  cold_water:
+    files: "/usr/share/ferret-vis/data/ocean_atlas_subset.nc"
+    variable: "TEMP"
+    depth: 1000
+    units: "degC"
 features:
   window:
     lat_cells: 3
@@ -15,6 +20,7 @@ features:
   min_valid_fraction: 0.5
   standardize: "per_regime"
   delta_t_scale: 40
+  cold_water: false
 split:
   train_fraction: 0.8
 regimes:
@@ -59,8 +65,28 @@ regimes:
       flow_penalty: 0.7
       pressure_penalty: 0.7
 env:
+  plant: "paper"
   action_map: "affine"
   pumping_loss: 0.1
+plant:
+  warm_flow_max: 1
+  cold_flow_max: 0.7
+  warm_pipe_length: 50
+  warm_pipe_diameter: 0.6
+  warm_static_head: 1
+  cold_pipe_length: 2000
+  cold_pipe_diameter: 0.5
+  cold_static_head: 3
+  friction_factor: 0.015
+  turbine_efficiency: 0.75
+  pump_efficiency: 0.8
+  flash_effectiveness: 0.9
+  condenser_effectiveness: 0.9
+  vacuum_loss: 0.03
+  density: 1025
+  specific_heat: 4
+  gravity: 9.81
+  reward_scale_kw: 100
 network:
   hidden: [256, 256]
   activation: "relu"
@@ -80,15 +106,18 @@ ppo:
 ewc:
   lambda: 5000
   fisher: "sum"
+  estimate: "monte_carlo"
   online_decay: 1
   regularize_critic: false
 online_ewc:
   lambda: 10
   decay: 0.9
   regularize_critic: false
+  estimate: "monte_carlo"
 l2:
   lambda: 0.1
   regularize_critic: false
+  combine: "add"
 l2_init:
   lambda: 0.001
   regularize_critic: false
@@ -102,11 +131,25 @@ si:
 bc:
   lambda: 0.01
   memory_per_task: 256
+  loss: "mse"
 agem:
   memory_per_task: 256
 packnet:
   retrain_fraction: 0.1
+cl:
+  consolidate: "boundary"
+  consolidate_every: 3072
+  lambda_schedule: "constant"
+  task_sample: "final_rollout"
+  importance_sample: 2048
+  detector:
+    delta: 1.5
+    threshold: 200
+    min_gap: 512
 experiment:
+  protocol: "sequential"
+  transition_steps: 1024
+  cycles: 3
   timesteps_per_task: 3000
   seeds: [100, 101, 102, 103, 104, 105, 106, 107, 108, 109]
   methods: [ppo_mas]
