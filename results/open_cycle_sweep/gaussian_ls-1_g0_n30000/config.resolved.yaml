@@ -106,15 +106,18 @@ ppo:
 ewc:
   lambda: 5000
   fisher: "sum"
+  estimate: "monte_carlo"
   online_decay: 1
   regularize_critic: false
 online_ewc:
   lambda: 10
   decay: 0.9
   regularize_critic: false
+  estimate: "monte_carlo"
 l2:
   lambda: 0.1
   regularize_critic: false
+  combine: "add"
 l2_init:
   lambda: 0.001
   regularize_critic: false
@@ -128,6 +131,7 @@ si:
 bc:
   lambda: 0.01
   memory_per_task: 256
+  loss: "mse"
 agem:
   memory_per_task: 256
 packnet:
@@ -136,6 +140,8 @@ cl:
   consolidate: "boundary"
   consolidate_every: 3072
   lambda_schedule: "constant"
+  task_sample: "reservoir"
+  importance_sample: 2048
   detector:
     delta: 1.5
     threshold: 200
