@@ -86,4 +86,7 @@ for r in rows:
 open(os.path.join(out, "sweep.md"), "w").write("\n".join(lines) + "\n")
 print("\n".join(lines))
 PY
+# The machine of the runs, beside the summary (each setting's folder has its own).
+machine=$(find "$out" -mindepth 2 -name machine.yaml | sort | head -1)
+[ -z "$machine" ] || cp "$machine" "$out/machine.yaml"
 echo "swept in $(($(date +%s) - start)) s; see $out/sweep.md"

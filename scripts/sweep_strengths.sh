@@ -57,10 +57,13 @@ with open(os.path.join(out, "strengths.csv"), "w", newline="") as f:
     w.writerows(rows)
 lines = ["| method | " + " | ".join(["λ", "A (mean ± std, n = 10)"]) + " |", "|---|---|---|"]
 for r in rows:
-    mark = " **← default**" if r["best"] else (" (= PPO)" if r["lambda"] == "0" else "")
+    mark = " **← best A**" if r["best"] else (" (= PPO)" if r["lambda"] == "0" else "")
     lines.append(f"| {r['method']} | {r['lambda']} | {r['A_mean']:.4f} ± {r['A_std']:.4f}{mark} |")
 with open(os.path.join(out, "strengths.md"), "w") as f:
     f.write("\n".join(lines) + "\n")
 print("\n".join(lines))
 PY
+# The machine of the runs, beside the summary (each setting's folder has its own).
+machine=$(find "$out" -mindepth 2 -name machine.yaml | sort | head -1)
+[ -z "$machine" ] || cp "$machine" "$out/machine.yaml"
 echo "swept in $(($(date +%s) - start)) s; results in $out/strengths.csv and strengths.md"
