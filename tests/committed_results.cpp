@@ -91,6 +91,7 @@ SummaryComparison compare_summaries(const std::string& ours_text, const std::str
   // Holm: the k-th smallest p times (m − k + 1), made monotone.
   std::sort(tests.begin(), tests.end(), [](const Test& a, const Test& b) { return a.p < b.p; });
   double running = 0.0;
+  if (!tests.empty()) verdict.min_p = tests.front().p;
   for (std::size_t k = 0; k < tests.size(); ++k) {
     running = std::max(running, std::min(1.0, static_cast<double>(tests.size() - k) * tests[k].p));
     verdict.min_p_holm = std::min(verdict.min_p_holm, running);
@@ -121,7 +122,7 @@ void check_against_committed(const std::filesystem::path& ours, const std::files
     if (file == "summary.csv") {
       const SummaryComparison verdict = compare_summaries(slurp(ours / file), slurp(committed / file));
       std::cerr << "committed results: " << (committed / file).string() << ": " << verdict.rows
-                << " means compared, smallest Holm-adjusted p " << verdict.min_p_holm << "\n";
+                << " means compared, smallest p " << verdict.min_p << " (Holm-adjusted " << verdict.min_p_holm << ")\n";
       INFO(verdict.failure);
       CHECK(verdict.failure.empty());
     }

@@ -16,10 +16,11 @@ namespace otec::test {
 bool reference_build();
 const char* why_not_reference_build();
 
-// The statistical verdict on two summary.csv texts: the rows compared, the smallest
-// Holm-adjusted p, and what failed ("" when nothing did).
+// The statistical verdict on two summary.csv texts: the rows compared, the smallest p
+// before and after Holm's adjustment, and what failed ("" when nothing did).
 struct SummaryComparison {
   std::size_t rows = 0;
+  double min_p = 1.0;  // before the correction
   double min_p_holm = 1.0;
   std::string failure;
 };
