@@ -43,8 +43,10 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
   target_compile_options(otec_warnings INTERFACE -Wno-restrict -Wno-maybe-uninitialized)
 endif()
 if(OTEC_NATIVE)
+  set(OTEC_BUILD_LEVEL native)
   target_compile_options(otec_warnings INTERFACE -march=native)
 else()
+  set(OTEC_BUILD_LEVEL ${OTEC_PORTABLE_ARCH})
   # No FMA contraction by the compiler: a fused multiply-add happens where the code asks for one.
   target_compile_options(otec_warnings INTERFACE -march=${OTEC_PORTABLE_ARCH} -ffp-contract=off)
   # Eigen sizes its GEMM blocks (and so the order of its sums) from the cache sizes CPUID
@@ -63,11 +65,6 @@ if(NOT OTEC_NATIVE AND OTEC_PORTABLE_ARCH STREQUAL "x86-64-v3" AND NOT OTEC_SANI
    AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12 AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13
    AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   set(OTEC_REFERENCE_BUILD ON)
-endif()
-if(OTEC_NATIVE)
-  set(OTEC_BUILD_LEVEL native)
-else()
-  set(OTEC_BUILD_LEVEL ${OTEC_PORTABLE_ARCH})
 endif()
 set(OTEC_SANITIZE_NOTE "")
 if(OTEC_SANITIZE OR OTEC_FUZZ)

@@ -23,9 +23,13 @@ void explain_once() {
   std::cerr << "committed results: compared statistically, not byte for byte: " << why_not_reference_build() << "\n";
 }
 
+// The row up to its `fields`-th comma (the whole row if it has fewer).
 std::string first_fields(const std::string& row, int fields) {
-  std::size_t end = 0;
-  for (int f = 0; f < fields && end != std::string::npos; ++f) end = row.find(',', end == 0 ? 0 : end + 1);
+  std::size_t end = std::string::npos;
+  for (int f = 0; f < fields; ++f) {
+    end = row.find(',', end == std::string::npos ? 0 : end + 1);
+    if (end == std::string::npos) break;
+  }
   return row.substr(0, end);
 }
 

@@ -76,12 +76,11 @@ void transposed_rhs(const ConstMatrixRefF& a, const ConstMatrixRefF& b, MatrixRe
 
 }  // namespace
 
-const gemm::Kernels& simd_kernels(GemmPath path) {
+namespace {
+
+const gemm::Kernels& kernels_of(GemmPath path) {
   static const gemm::Kernels scalar = gemm::scalar_kernels(), avx2 = gemm::avx2_kernels(),
                              avx512 = gemm::avx512_kernels();
-  if (path == GemmPath::automatic) path = automatic_gemm_path();
-  if (!cpu_runs(path))
-    throw InputError(std::string("SIMD kernels ") + gemm_path_name(path) + ": this CPU cannot run them");
   switch (path) {
     case GemmPath::avx512:
       return avx512;
@@ -90,6 +89,19 @@ const gemm::Kernels& simd_kernels(GemmPath path) {
     default:
       return scalar;
   }
+}
+
+}  // namespace
+
+const gemm::Kernels& simd_kernels(GemmPath path) {
+  if (path == GemmPath::automatic) {
+    // Chosen and checked once: every product of the training loop asks for this one.
+    static const gemm::Kernels& chosen = kernels_of(automatic_gemm_path());
+    return chosen;
+  }
+  if (!cpu_runs(path))
+    throw InputError(std::string("SIMD kernels ") + gemm_path_name(path) + ": this CPU cannot run them");
+  return kernels_of(path);
 }
 
 bool gemm_path_supported(GemmPath path) { return cpu_runs(path); }
