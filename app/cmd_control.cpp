@@ -1,16 +1,17 @@
 // `otec-crl control`: a trained policy as a plant's supervisory controller. Reads a time series
-// of measured water temperatures, writes the setpoints and the plant model's prediction per row.
+// of measured water temperatures — a file, or a live stream on standard input — and writes the
+// setpoints and the plant model's prediction per row (core/experiment/control_session.hpp).
 #include <spdlog/spdlog.h>
 
 #include <cmath>
+#include <fstream>
 #include <iostream>
 
 #include "app/command.hpp"
 #include "core/common/atomic_file.hpp"
 #include "core/common/csv.hpp"
-#include "core/common/csv_reader.hpp"
 #include "core/common/errors.hpp"
-#include "core/experiment/setpoints.hpp"
+#include "core/experiment/control_session.hpp"
 
 namespace otec::app {
 namespace {
@@ -20,91 +21,87 @@ struct ControlOptions {
   std::string input;
   std::string out;
   std::string regime;
+  std::string warm_range;  // "LO,HI" °C, or empty: ReadingLimits' default
+  std::string cold_range;
 };
 
-const char* const kFeatureColumns[kFeatureCount] = {"sst_mean", "sst_std", "sst_min", "sst_max"};
-
-// A finite number of the field, or an InputError naming file, line and column.
-double measured(const CsvFile& csv, std::size_t row, std::size_t column) {
-  const double v = csv.number(row, column);
-  if (!std::isfinite(v)) {
-    throw InputError(csv.source() + ":" + std::to_string(row + 2) + ": column " + csv.header()[column] +
-                     ": not a finite number");
+// "LO,HI" with LO < HI, or an InputError naming the flag.
+void parse_range(const std::string& flag, const std::string& text, double& low, double& high) {
+  if (text.empty()) return;
+  const std::string usage = flag + " " + text + ": expected two numbers LO,HI (°C) with LO < HI, like -2,40";
+  const auto comma = text.find(',');
+  if (comma == std::string::npos) throw InputError(usage);
+  try {
+    std::size_t used_low = 0, used_high = 0;
+    const double lo = std::stod(text.substr(0, comma), &used_low);
+    const double hi = std::stod(text.substr(comma + 1), &used_high);
+    if (used_low != comma || used_high != text.size() - comma - 1 || !(lo < hi)) throw InputError(usage);
+    low = lo;
+    high = hi;
+  } catch (const std::logic_error&) {
+    throw InputError(usage);
   }
-  return v;
+}
+
+// The input's header line, or an InputError when there is none.
+std::string header_line(std::istream& in, const std::string& source) {
+  std::string line;
+  if (!std::getline(in, line)) throw InputError(source + ": empty, expected a CSV header");
+  return line;
+}
+
+// Measurements on standard input, one setpoint line out per line in, each flushed as it is
+// written: a plant's SCADA can pipe its readings through and read the answers live.
+void stream_control(ControlSession& session) {
+  std::cout << CsvTable(session.output_header()).text() << std::flush;
+  std::string line;
+  for (std::size_t index = 0; std::getline(std::cin, line); ++index) {
+    std::cout << session.step(index, line).text() << '\n' << std::flush;
+  }
 }
 
 int run_control(const ControlOptions& options) {
+  const bool streaming = options.input == "-";
+  if (streaming && !options.out.empty()) {
+    throw InputError("--out " + options.out + ": with --input - the setpoints stream to standard output");
+  }
+  ReadingLimits limits;
+  parse_range("--warm-range", options.warm_range, limits.warm_min, limits.warm_max);
+  parse_range("--cold-range", options.cold_range, limits.cold_min, limits.cold_max);
   const Checkpoint checkpoint = read_checkpoint(options.checkpoint);
   const Config config = load_config_text(checkpoint.config_yaml, options.checkpoint + " (stored config)");
-  const PlantInfo& plant = plant_of(config.env);
-  if (!plant.physical()) {
+  if (!plant_of(config.env).physical()) {
     throw InputError(options.checkpoint + ": trained on env.plant " + config.env.plant + "; control " +
                      controller_plants_hint());
   }
   const std::string regime = options.regime.empty() ? checkpoint.trained_through : options.regime;
-  const CsvFile csv = CsvFile::read(options.input);
-  const std::size_t cold_col = csv.column("cold_c");
-  const bool features = csv.has_column("sst_mean");
-  std::vector<Measurement> rows;
-  std::size_t first = 0;  // the first input row that gets a setpoint
-  if (features) {
-    // The window's features as given (e.g. from a gridded SST product around the site).
-    // With them, warm_c (optional) is the water at the plant's warm intake; without, sst_mean.
-    std::size_t cols[kFeatureCount];
-    for (std::size_t k = 0; k < kFeatureCount; ++k) cols[k] = csv.column(kFeatureColumns[k]);
-    const bool intake = csv.has_column("warm_c");
-    for (std::size_t r = 0; r < csv.rows(); ++r) {
-      Measurement m;
-      for (std::size_t k = 0; k < kFeatureCount; ++k) m.sst[k] = measured(csv, r, cols[k]);
-      m.cold = measured(csv, r, cold_col);
-      if (intake) m.warm = measured(csv, r, csv.column("warm_c"));
-      rows.push_back(m);
-    }
+  const PolicySetpoints policy(checkpoint, config, regime);
+  const int steps = config.pipeline.features.window.time_steps;
+  const std::string source = streaming ? "standard input" : options.input;
+  std::ifstream file;
+  if (!streaming) {
+    file.open(options.input, std::ios::binary);
+    if (!file) throw InputError(options.input + ": cannot open (missing or unreadable)");
+  }
+  std::istream& in = streaming ? std::cin : file;
+  ControlSession session(policy, steps, header_line(in, source), source, limits);
+  std::string to = "standard output";
+  if (streaming) {
+    stream_control(session);
   } else {
-    // One measured warm-water temperature: the window runs over the last time_steps rows.
-    const std::size_t warm_col = csv.column("warm_c");
-    std::vector<double> warm, cold;
-    for (std::size_t r = 0; r < csv.rows(); ++r) {
-      warm.push_back(measured(csv, r, warm_col));
-      cold.push_back(measured(csv, r, cold_col));
+    std::vector<std::string> lines;
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+    const CsvTable table = session.table(lines);
+    if (options.out.empty()) {
+      std::cout << table.text();
+    } else {
+      write_file_atomically(options.out, table.text());
+      to = options.out;
     }
-    const int steps = config.pipeline.features.window.time_steps;
-    if (steps > 1) {
-      spdlog::info("the policy's window spans {} time steps: setpoints start at input row {} (line {})", steps, steps,
-                   steps + 1);
-    }
-    first = static_cast<std::size_t>(std::max(steps, 1) - 1);
-    rows = point_windows(warm, cold, steps);
   }
-  if (rows.empty()) throw InputError(options.input + ": no complete window of measurements");
-  const std::vector<Setpoint> setpoints = policy_setpoints(checkpoint, config, regime, rows);
-  const bool has_time = csv.has_column("time");
-  std::vector<std::string> header = {"row"};
-  if (has_time) header.emplace_back("time");
-  // The setpoints (the plant's controls), the plant model's quantities, the reward.
-  for (const std::string& c : plant.actions) header.push_back(c);
-  for (const PlantQuantity& q : plant.quantities) header.push_back(q.name);
-  header.emplace_back("reward");
-  CsvTable table(header);
-  for (std::size_t i = 0; i < setpoints.size(); ++i) {
-    const Setpoint& p = setpoints[i];
-    const std::size_t input_row = first + i;
-    CsvRow row;
-    row.add(input_row + 1);
-    if (has_time) row.add(csv.text(input_row, csv.column("time")));
-    for (std::size_t a = 0; a < plant.action_count(); ++a) row.add(p.controls[a]);
-    for (std::size_t q = 0; q < plant.quantities.size(); ++q) row.add(p.plant[q]);
-    row.add(p.reward);
-    table.add(row);
-  }
-  if (options.out.empty()) {
-    std::cout << table.text();
-  } else {
-    write_file_atomically(options.out, table.text());
-    spdlog::info("{} setpoints from {} (regime {}) written to {}", setpoints.size(), options.checkpoint, regime,
-                 options.out);
-  }
+  spdlog::info("{} rows from {} (regime {}) to {}: {} ok, {} held, {} without a setpoint", session.rows(),
+               options.checkpoint, regime, to, session.count(RowStatus::ok), session.count(RowStatus::held),
+               session.count(RowStatus::none));
   return 0;
 }
 
@@ -118,17 +115,26 @@ Command add_control_command(CLI::App& app) {
   sub->add_option("--input", options->input,
                   "CSV of measurements, one row per time step: cold_c (deep water at the intake, °C) and either "
                   "warm_c (the measured surface water, °C; the window runs over the last features.window.time_steps "
-                  "rows) or the window's SST features sst_mean, sst_std, sst_min, sst_max (°C), with warm_c then "
-                  "the water at the plant's warm intake (default sst_mean); an optional time column is copied")
+                  "used rows) or the window's SST features sst_mean, sst_std, sst_min, sst_max (°C), with warm_c "
+                  "then the water at the plant's warm intake (default sst_mean); an optional time column is copied. "
+                  "'-': read the rows from standard input as they come and answer each line at once (streaming)")
       ->required();
-  sub->add_option("--out", options->out, "output CSV (default: standard output)");
+  sub->add_option("--out", options->out, "output CSV, written whole at the end (default: standard output)");
   sub->add_option("--regime", options->regime,
                   "the regime whose standardization and penalties apply (default: the task the checkpoint was "
                   "trained through)");
+  sub->add_option("--warm-range", options->warm_range,
+                  "LO,HI: warm_c and SST readings outside [LO, HI] °C are implausible (default -2,40)");
+  sub->add_option("--cold-range", options->cold_range,
+                  "LO,HI: cold_c readings outside [LO, HI] °C are implausible (default -2,30)");
   sub->footer(
-      "Writes per row: warm_flow_m3s, flash_temperature_c, cold_flow_m3s (the setpoints), the controls f, p, q in "
-      "[0, 1], the plant model's gross_kw, vacuum_kw, pumping_kw, net_kw, fresh_water_m3_per_day, and the reward as "
-      "training scored it.");
+      "Writes one row per input row: row, time (when given), status, the plant's controls in [0, 1], the plant "
+      "model's quantities (for the open cycle warm_flow_m3s, flash_temperature_c, cold_flow_m3s, gross_kw, "
+      "vacuum_kw, pumping_kw, net_kw, fresh_water_m3_per_day), the reward as training scored it, and reason.\n"
+      "status ok: a fresh setpoint. held: the row's reading was missing, not a number or outside its range, so the "
+      "setpoint in force is kept (controls repeated, the model's quantities blank) and reason names the reading. "
+      "none: no setpoint yet (no usable reading, or the window not yet full).\n"
+      "Streaming: --input - reads a header line, then answers every line with one flushed line.");
   return {sub, [options] { return run_control(*options); }};
 }
 

@@ -1,6 +1,8 @@
 #include "tests/cli_runner.hpp"
 
+#include <poll.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <catch2/catch.hpp>
 #include <cstdlib>
@@ -56,6 +58,65 @@ CliResult run_shell(const std::string& command_line) {
 CliResult interrupt_when(const std::string& args, const std::string& marker, const std::string& signal) {
   return run_shell(std::string(OTEC_CRL_BIN) + " " + args + " & pid=$!; while [ ! -e " + marker +
                    " ] && kill -0 $pid 2>/dev/null; do sleep 0.01; done; kill -" + signal + " $pid; wait $pid");
+}
+
+LineProcess::LineProcess(const std::string& args) {
+  int in[2], out[2];
+  REQUIRE(pipe(in) == 0);
+  REQUIRE(pipe(out) == 0);
+  pid_ = fork();
+  REQUIRE(pid_ >= 0);
+  if (pid_ == 0) {
+    dup2(in[0], 0);
+    dup2(out[1], 1);
+    close(in[1]);
+    close(out[0]);
+    const std::string command = std::string("exec ") + OTEC_CRL_BIN + " " + args;
+    execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  close(in[0]);
+  close(out[1]);
+  to_child_ = in[1];
+  from_child_ = out[0];
+}
+
+LineProcess::~LineProcess() {
+  if (pid_ > 0) finish();
+}
+
+void LineProcess::send(const std::string& line) {
+  const std::string text = line + "\n";
+  REQUIRE(write(to_child_, text.data(), text.size()) == static_cast<ssize_t>(text.size()));
+}
+
+std::string LineProcess::receive(double timeout_s) {
+  for (;;) {
+    const auto end = buffer_.find('\n');
+    if (end != std::string::npos) {
+      std::string line = buffer_.substr(0, end);
+      buffer_.erase(0, end + 1);
+      return line;
+    }
+    pollfd p{from_child_, POLLIN, 0};
+    if (poll(&p, 1, static_cast<int>(timeout_s * 1000)) <= 0) return "";
+    char chunk[4096];
+    const ssize_t n = read(from_child_, chunk, sizeof chunk);
+    if (n <= 0) return "";
+    buffer_.append(chunk, static_cast<std::size_t>(n));
+  }
+}
+
+int LineProcess::finish() {
+  if (to_child_ >= 0) close(to_child_);
+  to_child_ = -1;
+  char chunk[4096];
+  for (ssize_t n; (n = read(from_child_, chunk, sizeof chunk)) > 0;) buffer_.append(chunk, static_cast<std::size_t>(n));
+  close(from_child_);
+  int raw = 0;
+  waitpid(pid_, &raw, 0);
+  pid_ = -1;
+  return WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
 }
 
 }  // namespace otec::test

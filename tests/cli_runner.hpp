@@ -21,6 +21,26 @@ CliResult run_shell(const std::string& command_line);
 // sends `signal` (INT, TERM) and returns the exit status and output.
 CliResult interrupt_when(const std::string& args, const std::string& marker, const std::string& signal);
 
+// The binary with `args`, its standard input and output on pipes, for a conversation one line
+// at a time (a streaming command must answer each line before it sees the next).
+class LineProcess {
+ public:
+  explicit LineProcess(const std::string& args);
+  ~LineProcess();
+  LineProcess(const LineProcess&) = delete;
+  LineProcess& operator=(const LineProcess&) = delete;
+  void send(const std::string& line);  // the line and '\n'
+  // The next line of its output without the '\n'; "" after `timeout_s` or at end of output.
+  std::string receive(double timeout_s = 60.0);
+  // Closes its input and waits: the exit status; its remaining output goes to rest().
+  int finish();
+  const std::string& rest() const { return buffer_; }
+
+ private:
+  int pid_ = -1, to_child_ = -1, from_child_ = -1;
+  std::string buffer_;
+};
+
 // Status 2, one error line naming `needle`, and nothing else on stderr but log lines
 // (Catch2 checks, so call it inside a test case).
 void expect_input_error(const CliResult& r, const std::string& needle);

@@ -59,9 +59,9 @@ TEST_CASE("train on the closed-cycle plant writes its quantities, and eval and t
   INFO(control.err);
   REQUIRE(control.status == 0);
   CHECK(lines(control.out).front() ==
-        "row,time,warm_flow,cold_flow,evaporator_pressure,net_kw,gross_kw,pumping_kw,ammonia_kg_s,ammonia_pump_kw,"
-        "evaporator_kw,warm_flow_m3s,cold_flow_m3s,evaporating_temperature_c,condensing_temperature_c,"
-        "evaporator_pressure_kpa,condenser_pressure_kpa,reward");
+        "row,time,status,warm_flow,cold_flow,evaporator_pressure,net_kw,gross_kw,pumping_kw,ammonia_kg_s,"
+        "ammonia_pump_kw,evaporator_kw,warm_flow_m3s,cold_flow_m3s,evaporating_temperature_c,"
+        "condensing_temperature_c,evaporator_pressure_kpa,condenser_pressure_kpa,reward,reason");
 }
 
 TEST_CASE("every method, reference and controller trains on the closed-cycle plant and evaluates from checkpoints",

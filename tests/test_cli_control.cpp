@@ -14,10 +14,12 @@
 #include "core/experiment/checkpoint.hpp"
 #include "core/experiment/config.hpp"
 #include "core/experiment/protocol.hpp"
+#include "core/experiment/setpoints.hpp"
 #include "core/rl/gaussian.hpp"
 #include "tests/cli_runner.hpp"
 #include "tests/synthetic_netcdf.hpp"
 
+using otec::test::LineProcess;
 using otec::test::lines;
 using otec::test::run_cli;
 using otec::test::slurp;
@@ -230,16 +232,147 @@ TEST_CASE("control gives eval's plant numbers on a regime's own eval samples and
   const auto w = run_cli("-q control --checkpoint " + checkpoint + " --input " + dir.file("w.csv"));
   REQUIRE(w.status == 0);
   CHECK(lines(w.out).size() == 3);
+  // The stream gives the file's bytes (each row's setpoint is its own: one chain per column).
   {
-    std::ofstream in(dir.path() / "bad.csv");
-    in << "warm_c,cold_c\n27.5,4.4\n26.0,nan\n";
+    LineProcess stream("-q control --checkpoint " + checkpoint + " --regime T2 --input -");
+    for (const std::string& line : lines(slurp(dir.path() / "m.csv"))) stream.send(line);
+    REQUIRE(stream.finish() == 0);
+    CHECK(stream.rest() == slurp(dir.path() / "sp.csv"));
   }
-  otec::test::expect_input_error(run_cli("-q control --checkpoint " + checkpoint + " --input " + dir.file("bad.csv")),
-                                 "bad.csv:3: column cold_c");
   otec::test::expect_input_error(
       run_cli("-q control --checkpoint " + checkpoint + " --input " + dir.file("m.csv") + " --regime T9"),
       "--regime T9: not a regime of the checkpoint");
   otec::test::expect_input_error(
       run_cli("-q control --checkpoint " + dir.file("nothing.nc") + " --input " + dir.file("m.csv")), "nothing.nc");
   CHECK_FALSE(fs::exists(dir.path() / "nothing.csv"));
+}
+
+namespace {
+
+// The CSV row of `text` whose first field is `row`, as fields.
+std::vector<std::string> row_fields(const std::string& text, const std::string& row) {
+  for (const std::string& line : lines(text)) {
+    if (line.rfind(row + ",", 0) == 0) return otec::csv_fields(line, "output");
+  }
+  return {};
+}
+
+}  // namespace
+
+TEST_CASE("control holds the setpoint over missing and implausible readings, flags the row and windows used readings",
+          "[cli][control]") {
+  TempDir dir;
+  const auto r =
+      run_cli("-q train " + kSmoke + kOpenCycle +
+              "--set features.window.time_steps=3 --methods ppo --seeds 1 --tasks T1 --out " + dir.file("t"));
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  const std::string control = "-q control --checkpoint " + dir.file("t/checkpoints/ppo_l0_s1/after_T1.nc");
+  {
+    std::ofstream in(dir.path() / "gaps.csv");
+    in << "time,warm_c,cold_c\n"
+          "h1,27.0,4.4\nh2,27.2,4.4\nh3,,4.4\nh4,27.6,4.4\nh5,27.4,nan\nh6,45,4.4\nh7,27.5,-9\nh8,27.1,4.5,1\n";
+  }
+  const auto c = run_cli(control + " --input " + dir.file("gaps.csv"));
+  INFO(c.err);
+  REQUIRE(c.status == 0);
+  // A line of the wrong width is one more bad reading, in a file as on a stream.
+  CHECK(row_fields(c.out, "8").back() == "4 fields, the header has 3");
+  {
+    std::ofstream in(dir.path() / "gaps.csv");
+    in << "time,warm_c,cold_c\n"
+          "h1,27.0,4.4\nh2,27.2,4.4\nh3,,4.4\nh4,27.6,4.4\nh5,27.4,nan\nh6,45,4.4\nh7,27.5,-9\nh8,27.1,4.5\n";
+  }
+  const auto g = run_cli(control + " --input " + dir.file("gaps.csv"));
+  INFO(g.err);
+  REQUIRE(g.status == 0);
+  const auto out = lines(g.out);
+  REQUIRE(out.size() == 9);  // one row per input row
+  const otec::CsvFile sp = otec::CsvFile::parse(g.out, "out");
+  const std::vector<std::string> status = {"none", "none", "none", "ok", "held", "held", "held", "ok"};
+  const std::vector<std::string> reason = {"window: 1 of 3 readings",
+                                           "window: 2 of 3 readings",
+                                           "warm_c missing",
+                                           "",
+                                           "cold_c 'nan' is not a number",
+                                           "warm_c 45 outside [-2, 40]",
+                                           "cold_c -9 outside [-2, 30]",
+                                           ""};
+  for (std::size_t i = 0; i < status.size(); ++i) {
+    CHECK(sp.text(i, sp.column("time")) == "h" + std::to_string(i + 1));
+    CHECK(sp.text(i, sp.column("status")) == status[i]);
+    CHECK(sp.text(i, sp.column("reason")) == reason[i]);
+    // Held rows keep the controls in force and leave the model's prediction blank.
+    if (status[i] == "held") {
+      CHECK(sp.text(i, sp.column("warm_flow")) == sp.text(3, sp.column("warm_flow")));
+      CHECK(sp.text(i, sp.column("cold_flow")) == sp.text(3, sp.column("cold_flow")));
+      CHECK(sp.text(i, sp.column("net_kw")).empty());
+    }
+    if (status[i] == "none") CHECK(sp.text(i, sp.column("warm_flow")).empty());
+  }
+  // Row 4's window is the used readings 27.0, 27.2, 27.6 (h3's gap skipped) and row 8's
+  // 27.2, 27.6, 27.1: the same setpoints as those windows' features given directly.
+  {
+    std::ofstream in(dir.path() / "features.csv");
+    const auto features = [&](const std::vector<double>& w, double cold) {
+      const otec::Measurement m = otec::point_windows(w, {cold, cold, cold}, 3).front();
+      in << otec::format_double(m.sst[0]) << "," << otec::format_double(m.sst[1]) << ","
+         << otec::format_double(m.sst[2]) << "," << otec::format_double(m.sst[3]) << "," << cold << "\n";
+    };
+    in << "sst_mean,sst_std,sst_min,sst_max,cold_c\n";
+    features({27.0, 27.2, 27.6}, 4.4);
+    features({27.2, 27.6, 27.1}, 4.5);
+  }
+  const auto f = run_cli(control + " --input " + dir.file("features.csv"));
+  REQUIRE(f.status == 0);
+  const auto by_features = lines(f.out);
+  REQUIRE(by_features.size() == 3);
+  const auto strip = [](const std::string& line) { return line.substr(line.find(",ok,")); };
+  CHECK(strip(out[4]) == strip(by_features[1]));
+  CHECK(strip(out[8]) == strip(by_features[2]));
+  // The plausible ranges are flags; a bad one is a usage error naming it.
+  const auto narrow = run_cli(control + " --warm-range 27.3,30 --input " + dir.file("gaps.csv"));
+  REQUIRE(narrow.status == 0);
+  CHECK(row_fields(narrow.out, "1").back() == "warm_c 27.0 outside [27.3, 30]");
+  otec::test::expect_input_error(run_cli(control + " --warm-range 30,20 --input " + dir.file("gaps.csv")),
+                                 "--warm-range 30,20: expected two numbers LO,HI");
+  otec::test::expect_input_error(run_cli(control + " --cold-range 4 --input " + dir.file("gaps.csv")),
+                                 "--cold-range 4:");
+  otec::test::expect_input_error(run_cli(control + " --input - --out " + dir.file("x.csv")),
+                                 "with --input - the setpoints stream to standard output");
+  CHECK_FALSE(fs::exists(dir.path() / "x.csv"));
+}
+
+TEST_CASE("control --input - answers each line before it reads the next, and survives lines it cannot read",
+          "[cli][control]") {
+  TempDir dir;
+  const auto r =
+      run_cli("-q train " + kSmoke + kOpenCycle + "--methods ppo --seeds 1 --tasks T1 --out " + dir.file("t"));
+  REQUIRE(r.status == 0);
+  const std::string checkpoint = dir.file("t/checkpoints/ppo_l0_s1/after_T1.nc");
+  LineProcess stream("-q control --checkpoint " + checkpoint + " --input -");
+  stream.send("time,warm_c,cold_c");
+  const std::string header = stream.receive();
+  CHECK(header.rfind("row,time,status,warm_flow,flash_depth,cold_flow,net_kw,", 0) == 0);
+  CHECK(header.substr(header.size() - 14) == ",reward,reason");
+  // The process is still waiting for input: each answer arrives before the next line is sent.
+  stream.send("t1,27.5,4.4");
+  const auto first = otec::csv_fields(stream.receive(), "line");
+  REQUIRE(first.size() > 4);
+  CHECK(first[0] == "1");
+  CHECK(first[2] == "ok");
+  stream.send("t2,\"27.5,4.4");
+  CHECK(otec::csv_fields(stream.receive(), "line").back() == "not a CSV line");
+  stream.send("t3,27.5");
+  const auto third = otec::csv_fields(stream.receive(), "line");
+  CHECK(third[2] == "held");
+  CHECK(third[3] == first[3]);
+  CHECK(third.back() == "2 fields, the header has 3");
+  stream.send("");
+  CHECK(otec::csv_fields(stream.receive(), "line")[2] == "held");
+  REQUIRE(stream.finish() == 0);
+  CHECK(stream.rest().empty());
+  // An empty stream has no header: a usage error.
+  otec::test::expect_input_error(run_cli("-q control --checkpoint " + checkpoint + " --input - < /dev/null"),
+                                 "standard input: empty, expected a CSV header");
 }

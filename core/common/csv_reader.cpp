@@ -58,6 +58,12 @@ std::vector<std::vector<std::string>> split_records(const std::string& text, con
 
 }  // namespace
 
+std::vector<std::string> csv_fields(const std::string& line, const std::string& source) {
+  auto records = split_records(line, source);
+  if (records.size() > 1) throw InputError(source + ": a line break inside a quoted field");
+  return records.empty() ? std::vector<std::string>{std::string()} : std::move(records.front());
+}
+
 CsvFile CsvFile::read(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path.string() + ": cannot open (missing or unreadable)");

@@ -7,6 +7,10 @@
 
 namespace otec {
 
+// The fields of one CSV record given as one line (no line break inside a quoted field: a
+// stream's line is a record). Throws InputError, naming `source`, on an unterminated quote.
+std::vector<std::string> csv_fields(const std::string& line, const std::string& source);
+
 class CsvFile {
  public:
   // Throws InputError if the file is missing, has no header or a row of the wrong width.

@@ -12,7 +12,7 @@ std::vector<Measurement> point_windows(const std::vector<double>& warm, const st
                                        int time_steps) {
   std::vector<Measurement> out;
   const auto width = static_cast<std::size_t>(std::max(time_steps, 1));
-  for (std::size_t t = 0; t + 1 >= width && t < warm.size(); ++t) {
+  for (std::size_t t = width - 1; t < warm.size(); ++t) {
     // The same sums, in the same order, as a training window's (core/sst/regime.cpp).
     const auto first = warm.begin() + static_cast<std::ptrdiff_t>(t + 1 - width);
     const auto last = warm.begin() + static_cast<std::ptrdiff_t>(t + 1);
@@ -28,43 +28,54 @@ std::vector<Measurement> point_windows(const std::vector<double>& warm, const st
   return out;
 }
 
-std::vector<Setpoint> policy_setpoints(const Checkpoint& checkpoint, const Config& config, const std::string& regime,
-                                       const std::vector<Measurement>& rows) {
+namespace {
+
+std::size_t regime_index(const Checkpoint& checkpoint, const std::string& regime) {
   const auto at = std::find(checkpoint.regime_names.begin(), checkpoint.regime_names.end(), regime);
   if (at == checkpoint.regime_names.end()) {
     throw InputError("--regime " + regime +
                      ": not a regime of the checkpoint (have: " + join(checkpoint.regime_names, ", ") + ")");
   }
-  const auto index = static_cast<std::size_t>(at - checkpoint.regime_names.begin());
-  // A regime whose samples are these rows, standardized as the checkpoint's regime was, so
+  return static_cast<std::size_t>(at - checkpoint.regime_names.begin());
+}
+
+}  // namespace
+
+PolicySetpoints::PolicySetpoints(const Checkpoint& checkpoint, const Config& config, const std::string& regime)
+    : config_(config),
+      plant_(plant_of(config.env)),
+      cold_feature_(checkpoint.observation_size > static_cast<int>(kFeatureCount)),
+      agent_(checkpoint.observation_size, checkpoint.action_size, checkpoint.network, config.ppo,
+             static_cast<std::uint64_t>(checkpoint.seed)) {
+  const std::size_t index = regime_index(checkpoint, regime);
+  // A regime whose samples are the rows, standardized as the checkpoint's regime was, so
   // make_split builds the observations exactly as for training and evaluation.
-  Regime site;
-  site.config.name = regime;
+  site_.config.name = regime;
   for (const auto& r : config.pipeline.regimes) {
-    if (r.name == regime) site.config = r;
+    if (r.name == regime) site_.config = r;
   }
-  site.standardization = checkpoint.standardization[index];
+  site_.standardization = checkpoint.standardization[index];
+  agent_.parameters() = checkpoint.parameters;
+}
+
+std::vector<Setpoint> PolicySetpoints::operator()(const std::vector<Measurement>& rows) const {
+  Regime site = site_;
   for (const Measurement& m : rows) {
     Sample s;
     s.raw = m.sst;
     s.cold = m.cold;
     s.warm = std::isnan(m.warm) ? m.sst[0] : m.warm;
-    s.dt_hat = (m.sst[0] - m.cold) / config.pipeline.features.delta_t_scale;
+    s.dt_hat = (m.sst[0] - m.cold) / config_.pipeline.features.delta_t_scale;
     site.eval.push_back(s);
   }
-  const bool cold_feature = checkpoint.observation_size > static_cast<int>(kFeatureCount);
-  const RegimeSplit split = make_split(site, Split::eval, cold_feature);
-  PpoAgent agent(checkpoint.observation_size, checkpoint.action_size, checkpoint.network, config.ppo,
-                 static_cast<std::uint64_t>(checkpoint.seed));
-  agent.parameters() = checkpoint.parameters;
-  const Eigen::MatrixXf actions = agent.deterministic_actions(split.observations);
-  const PlantInfo& plant = plant_of(config.env);
+  const RegimeSplit split = make_split(site, Split::eval, cold_feature_);
+  const Eigen::MatrixXf actions = agent_.deterministic_actions(split.observations);
   std::vector<Setpoint> out;
   out.reserve(rows.size());
   for (std::size_t t = 0; t < rows.size(); ++t) {
     Setpoint p;
-    p.controls = controls_of(actions.col(static_cast<Eigen::Index>(t)).data(), config.env);
-    p.reward = plant.evaluate(config.env, split.conditions(t), p.controls, split.reward, &p.plant);
+    p.controls = controls_of(actions.col(static_cast<Eigen::Index>(t)).data(), config_.env);
+    p.reward = plant_.evaluate(config_.env, split.conditions(t), p.controls, split.reward, &p.plant);
     out.push_back(p);
   }
   return out;

@@ -35,9 +35,23 @@ struct Setpoint {
   double reward = 0.0;       // the regime's reward of this row, as training scored it
 };
 
-// The policy of `checkpoint` on the measurements, standardized with the statistics of
-// `regime` (one of the checkpoint's regimes; its reward penalties from `config`).
-std::vector<Setpoint> policy_setpoints(const Checkpoint& checkpoint, const Config& config, const std::string& regime,
-                                       const std::vector<Measurement>& rows);
+// The policy of a checkpoint, loaded once, on measurements standardized with the statistics of
+// `regime` (one of the checkpoint's regimes; its reward penalties from the config). Each
+// measurement's setpoint depends on it alone (every product is one chain per column), so a
+// stream of single rows gets the floats of one batch.
+class PolicySetpoints {
+ public:
+  PolicySetpoints(const Checkpoint& checkpoint, const Config& config, const std::string& regime);
+  std::vector<Setpoint> operator()(const std::vector<Measurement>& rows) const;
+  const PlantInfo& plant() const { return plant_; }
+  const std::string& regime() const { return site_.config.name; }
+
+ private:
+  const Config& config_;
+  const PlantInfo& plant_;
+  Regime site_;  // the regime's name, reward and standardization; its samples are the rows
+  bool cold_feature_ = false;
+  PpoAgent agent_;
+};
 
 }  // namespace otec
