@@ -46,7 +46,7 @@ void BM_PlantYear(benchmark::State& state) {
   const float action[kLifeActionSize] = {0.0F, 0.0F, 0.5F, -1.0F};
   double net = 0.0;
   for (auto _ : state) {
-    LifeEnv env(year_of_sea(), config.life, config.env, {}, new_plant_state(config.life.fouling), 7);
+    LifeEnv env(year_of_sea(), config.life, config.env, {}, new_plant_state(config.life.fouling), 7, 0);
     env.reset();
     for (int h = 0; h < kHoursPerYear; ++h) {
       const StepResult r = env.step(action);
@@ -72,7 +72,7 @@ void BM_ClosedCyclePpoTask(benchmark::State& state) {
     const auto after = [&done](long n) { done = n; };
     if (life) {
       PpoAgent agent(life_observation_size(config.life), kLifeActionSize, config.network, config.ppo, 42);
-      LifeEnv env(year_of_sea(), config.life, config.env, {}, new_plant_state(config.life.fouling), 7);
+      LifeEnv env(year_of_sea(), config.life, config.env, {}, new_plant_state(config.life.fouling), 7, 0);
       agent.train_task(env, 3000, nullptr, after);
     } else {
       PpoAgent agent(static_cast<int>(data.train[0].observations.rows()), 3, config.network, config.ppo, 42);

@@ -38,13 +38,11 @@ struct Year {
 
 Year run_year(LifeController& controller, const HourlySea& sea, const LifeConfig& life, const EnvConfig& env,
               const LifeConditions& conditions) {
-  LifeEnv e(sea, life, env, conditions, new_plant_state(life.fouling), 3);
+  LifeEnv e(sea, life, env, conditions, new_plant_state(life.fouling), 3, 0);
   e.reset();
   Year year;
-  float action[kLifeActionSize];
   for (std::size_t h = 0; h < sea.hours(); ++h) {
-    controller.act(e.scada(), action);
-    const StepResult r = e.step(action);
+    const StepResult r = step_controller(e, controller);
     year.net_mwh += e.last_hour().outcome.net_kwh / 1000.0;
     if (r.truncated) e.reset();
   }
@@ -108,15 +106,13 @@ TEST_CASE("the RLS controller's fouling estimate follows the true fouling with a
   const SiteClimatology site = kumejima_like();
   const HourlySea sea = generate_sea(site, life.forcing, 24 * 200, 24 * 60, 42, 0);  // summer
   const auto controller = find_life_controller("rls_model")->make({env, life, controllers, site, 42});
-  LifeEnv e(sea, life, env, {}, new_plant_state(life.fouling), 3);
+  LifeEnv e(sea, life, env, {}, new_plant_state(life.fouling), 3, 0);
   e.reset();
-  float action[kLifeActionSize];
   // The controller cleans when fouling has cost a cleaning's energy: in the untreated summer it
   // must clean within the 60 days, and not in the first week.
   long first_cleaning = -1;
   for (std::size_t h = 0; h < sea.hours(); ++h) {
-    controller->act(e.scada(), action);
-    e.step(action);
+    step_controller(e, *controller);
     if (e.last_hour().outcome.began_cleaning && first_cleaning < 0) first_cleaning = static_cast<long>(h);
   }
   CHECK(first_cleaning > 24 * 7);

@@ -269,7 +269,7 @@ TEST_CASE("the life environment observes what was measured, truncates episodes a
   const EnvConfig env = closed_cycle_env();
   ForcingConfig forcing;
   const HourlySea sea = generate_sea(flat_site(27.0, 8.3), forcing, 4000, 500, 42, 0);
-  LifeEnv e(sea, life, env, {}, new_plant_state(life.fouling), 11);
+  LifeEnv e(sea, life, env, {}, new_plant_state(life.fouling), 11, 0);
   REQUIRE(e.observation_size() == kLifeObservationBase + 2 * life.history_hours);
   const float* obs = e.reset();
   CHECK(obs[0] == Approx((sea.warm[0] - 26.0) / 3.0));
@@ -301,7 +301,7 @@ TEST_CASE("the fourth action cleans, and pumping while the cycle stalls is a tri
   LifeConfig life;
   const EnvConfig env = closed_cycle_env();
   const HourlySea sea = generate_sea(flat_site(27.0, 8.3), ForcingConfig{}, 0, 100, 1, 0);
-  LifeEnv e(sea, life, env, {}, new_plant_state(life.fouling), 1);
+  LifeEnv e(sea, life, env, {}, new_plant_state(life.fouling), 1, 0);
   e.reset();
   // u_e = 0.5: the evaporator boils at the middle of ΔT and the condenser cannot take its vapour.
   const float stall[kLifeActionSize] = {0.0F, 0.0F, 0.0F, -1.0F};
@@ -319,6 +319,43 @@ TEST_CASE("the fourth action cleans, and pumping while the cycle stalls is a tri
   CHECK(e.last_hour().outcome.began_cleaning);
   CHECK(e.state().cleanings == 1);
   CHECK(e.last_hour().reward == 0.0);
+}
+
+TEST_CASE("the interval cleaning action cleans once the plant has run the interval it asks for", "[life]") {
+  LifeConfig life;
+  life.cleaning_action = "interval";
+  life.cleaning_interval_days = {5.0, 45.0};
+  const CleaningAction& interval = cleaning_action_of("interval");
+  // −1 → 5 days, 0 → 25 days, 1 → 45 days; outside [−1, 1] clipped.
+  CHECK_FALSE(interval.asks(-1.0F, 24 * 5 - 1, life));
+  CHECK(interval.asks(-1.0F, 24 * 5, life));
+  CHECK_FALSE(interval.asks(0.0F, 24 * 25 - 1, life));
+  CHECK(interval.asks(0.0F, 24 * 25, life));
+  CHECK_FALSE(interval.asks(3.0F, 24 * 45 - 1, life));
+  CHECK(interval.asks(3.0F, 24 * 45, life));
+  CHECK(cleaning_action_of("threshold").asks(0.6F, 0, life));
+  CHECK_FALSE(cleaning_action_of("threshold").asks(0.5F, 24 * 400, life));
+  CHECK_THROWS_WITH(cleaning_action_of("hourly"), Catch::Contains("life.cleaning_action"));
+  // In the env: asking for 5 days cleans at the first decision hour after 5 days of running.
+  const EnvConfig env = closed_cycle_env();
+  const HourlySea sea = generate_sea(flat_site(27.0, 8.3), ForcingConfig{}, 0, 24 * 12, 1, 0);
+  LifeEnv e(sea, life, env, {}, new_plant_state(life.fouling), 1, 0);
+  e.reset();
+  const float shortest[kLifeActionSize] = {0.0F, 0.0F, 0.5F, -1.0F};
+  long first = -1;
+  for (int h = 0; h < 24 * 12 && first < 0; ++h) {
+    e.step(shortest);
+    if (e.last_hour().outcome.began_cleaning) first = e.last_hour().hour;
+  }
+  CHECK(first == 24 * 5 + life.cleaning_hour);
+  // A controller's own decision is taken as it is, whatever the learner's parametrization.
+  LifeEnv f(sea, life, env, {}, new_plant_state(life.fouling), 1, 0);
+  f.reset();
+  for (int h = 0; h < life.cleaning_hour; ++h) f.step(shortest, false);
+  f.step(shortest, true);
+  CHECK(f.last_hour().outcome.began_cleaning);
+  life.cleaning_interval_days = {10.0, 5.0};
+  CHECK(life_problem(life)->first == "cleaning_interval_days");
 }
 
 TEST_CASE("every added key's default text is its default's, so unset it is never written", "[life][config]") {
@@ -347,7 +384,7 @@ TEST_CASE("every added key's default text is its default's, so unset it is never
   } check;
   Config config;
   describe(check, config);
-  CHECK(check.life == 30);
+  CHECK(check.life == 32);
   CHECK(check.added > check.life);
   CHECK(resolved_config_yaml(Config{}).find("life:") == std::string::npos);
   config.life.fouling.rate = 2e-6;

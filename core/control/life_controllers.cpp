@@ -337,4 +337,10 @@ const LifeControllerInfo* find_life_controller(const std::string& name) {
   return nullptr;
 }
 
+StepResult step_controller(LifeEnv& env, LifeController& controller) {
+  float action[kLifeActionSize];
+  controller.act(env.scada(), action);
+  return env.step(action, action[3] > 0.0F);
+}
+
 }  // namespace otec

@@ -29,9 +29,14 @@ namespace otec {
 class LifeController {
  public:
   virtual ~LifeController() = default;
-  // The hour's action: kLifeActionSize floats in the policy's space ([−1, 1]).
+  // The hour's action: kLifeActionSize floats in the policy's space ([−1, 1]), the last one
+  // the controller's own cleaning decision, > 0 for "clean now" (whatever life.cleaning_action
+  // makes of a learner's).
   virtual void act(const ScadaReading& reading, float* action) = 0;
 };
+
+// One hour of `env` under `controller`.
+StepResult step_controller(LifeEnv& env, LifeController& controller);
 
 // What every controller is designed from: the plant as built, the site's climatology, the life's
 // constants, the seed (the model's error signs).

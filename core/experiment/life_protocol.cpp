@@ -56,7 +56,8 @@ const LifeConditions& conditions_at(const Config& config, const LifeData& data, 
 
 namespace {
 
-using LifePolicy = std::function<void(const LifeEnv&, const float*, float*)>;
+// One hour of the env under a learner's policy or a controller, from the observation.
+using LifePolicy = std::function<StepResult(LifeEnv&, const float*)>;
 
 // `years` of the run's sea from stream `stream`, then the hours of `months` in them.
 HourlySea season_sea(const Config& config, const LifeData& data, const std::vector<int>& months, long hours,
@@ -78,15 +79,13 @@ HourlySea season_sea(const Config& config, const LifeData& data, const std::vect
 LifeScore run_stretch(const HourlySea& sea, const Config& config, const LifeData& data, const LifeConditions* fixed,
                       std::uint64_t sensor_seed, const LifePolicy& policy, std::vector<LifeTraceRow>* trace = nullptr) {
   const LifeConditions& first = fixed != nullptr ? *fixed : conditions_at(config, data, sea.hour.front());
-  LifeEnv env(sea, config.life, config.env, first, new_plant_state(config.life.fouling), sensor_seed);
+  LifeEnv env(sea, config.life, config.env, first, new_plant_state(config.life.fouling), sensor_seed, kLifeEvalSensor);
   const float* observation = env.reset();
   LifeScore score;
-  float action[kLifeActionSize];
   for (std::size_t h = 0; h < sea.hours(); ++h) {
     if (fixed == nullptr) env.set_conditions(conditions_at(config, data, sea.hour[h]));
-    policy(env, observation, action);
     const double reading = env.scada().warm;
-    const StepResult result = env.step(action);
+    const StepResult result = policy(env, observation);
     const HourOutcome& o = env.last_hour().outcome;
     if (trace != nullptr) {
       const LifeHour& last = env.last_hour();
@@ -141,11 +140,11 @@ std::vector<LifeScore> evaluate_tasks(const Config& config, const LifeData& data
 }
 
 LifePolicy agent_policy(const PpoAgent& agent, const Eigen::VectorXf* parameters) {
-  return [&agent, parameters](const LifeEnv& env, const float* observation, float* action) {
+  return [&agent, parameters](LifeEnv& env, const float* observation) {
     const Eigen::Map<const Eigen::MatrixXf> o(observation, env.observation_size(), 1);
     const Eigen::MatrixXf a =
         parameters != nullptr ? agent.deterministic_actions(o, *parameters) : agent.deterministic_actions(o);
-    std::copy(a.data(), a.data() + kLifeActionSize, action);
+    return env.step(a.data());
   };
 }
 
@@ -160,7 +159,7 @@ LifeRun run_controller(const Config& config, const LifeData& data, const RunSpec
   const EvaluationSeas seas = evaluation_seas(config, data, seed);
   const auto policy = [&](std::unique_ptr<LifeController>& controller) -> LifePolicy {
     controller = info.make(design);
-    return [&controller](const LifeEnv& env, const float*, float* action) { controller->act(env.scada(), action); };
+    return [&controller](LifeEnv& env, const float*) { return step_controller(env, *controller); };
   };
   std::unique_ptr<LifeController> controller;
   const std::vector<LifeScore> scores =
@@ -197,7 +196,7 @@ TaskEnv task_env(const Config& config, const LifeData& data, std::size_t task, l
   t.sea = std::make_unique<HourlySea>(
       season_sea(config, data, config.life.tasks[task].months, hours, seed, kLifeTrainSea + stream));
   t.env = std::make_unique<LifeEnv>(*t.sea, config.life, config.env, data.conditions[task],
-                                    new_plant_state(config.life.fouling), seed + 0x9E3779B97F4A7C15ULL * (stream + 1));
+                                    new_plant_state(config.life.fouling), seed, kLifeTrainSensor + stream);
   return t;
 }
 

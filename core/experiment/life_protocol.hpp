@@ -21,12 +21,13 @@
 
 namespace otec {
 
-// Random streams of a run's seed for its seas (beside PpoAgent's, which are < 1000). The warm
-// sensor's walk is seeded apart: in training by the seed mixed with the position, in the
-// evaluations by the run's seed itself (stream 0).
+// Random streams of a run's seed for its seas and its warm sensor's walk, each its own (beside
+// PpoAgent's, which are < 1000).
 enum LifeStream : std::uint64_t {
-  kLifeTrainSea = 5000,  // + the task's position in the training order
+  kLifeTrainSea = 5000,     // + the task's position in the training order
+  kLifeTrainSensor = 6000,  // + the task's position in the training order
   kLifeEvalSea = 7000,
+  kLifeEvalSensor = 8000,
 };
 
 // What a stretch of the life delivered under one controller.

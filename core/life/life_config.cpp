@@ -96,6 +96,15 @@ void describe(ConfigVisitor& v, LifeConfig& c) {
   key(v, "history_hours", &c.history_hours, "past hours of measured warm water and net kW observed, ≥ 0", "6");
   key(v, "cleaning_hour", &c.cleaning_hour,
       "hour of the day (0-23) at which the cleaning decision (the fourth action) is read", "8");
+  v.field(added_key({"cleaning_action",
+                     &c.cleaning_action,
+                     "the fourth action: threshold (clean if > 0.5 at cleaning_hour) or interval (the run "
+                     "between cleanings it asks for, over cleaning_interval_days)",
+                     false,
+                     {"threshold", "interval"}},
+                    "threshold"));
+  key(v, "cleaning_interval_days", &c.cleaning_interval_days,
+      "[shortest, longest] run between cleanings the interval action spans, days, 0 < shortest <= longest", "[5, 60]");
   key(v, "trip_penalty", &c.trip_penalty, "reward units per hour the pumps run while the cycle stalls, ≥ 0", "1");
 }
 
@@ -130,6 +139,11 @@ std::optional<std::pair<std::string, std::string>> life_problem(const LifeConfig
   if (c.episode_hours < 1) return std::pair{std::string("episode_hours"), std::string("must be ≥ 1")};
   if (c.cleaning_hour < 0 || c.cleaning_hour > 23) {
     return std::pair{std::string("cleaning_hour"), "must be in 0-23, got " + std::to_string(c.cleaning_hour)};
+  }
+  const std::vector<double>& interval = c.cleaning_interval_days;
+  if (interval.size() != 2 || !(interval[0] > 0.0) || !(interval[0] <= interval[1])) {
+    return std::pair{std::string("cleaning_interval_days"),
+                     std::string("must be [shortest, longest] with 0 < shortest <= longest")};
   }
   if (c.history_hours < 0) return std::pair{std::string("history_hours"), std::string("must be ≥ 0")};
   if (!(c.fouling.cleaning_hours >= 1.0)) {

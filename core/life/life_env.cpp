@@ -19,14 +19,15 @@ constexpr double kMonthHours = 24.0 * 30.0;
 }  // namespace
 
 LifeEnv::LifeEnv(const HourlySea& sea, const LifeConfig& life, const EnvConfig& env, const LifeConditions& conditions,
-                 const PlantLifeState& start, std::uint64_t sensor_seed)
+                 const PlantLifeState& start, std::uint64_t sensor_seed, std::uint64_t sensor_stream)
     : sea_(sea),
+      cleaning_(cleaning_action_of(life.cleaning_action)),
       life_(life),
       env_(env),
       conditions_(conditions),
       map_(parse_action_map(env.action_map)),
       state_(start),
-      sensor_(sensor_seed),
+      sensor_(sensor_seed, sensor_stream),
       warm_history_(static_cast<std::size_t>(life.history_hours), 0.0),
       net_history_(static_cast<std::size_t>(life.history_hours), 0.0),
       observation_(static_cast<std::size_t>(life_observation_size(life)), 0.0F) {
@@ -55,10 +56,14 @@ const float* LifeEnv::reset() {
 }
 
 StepResult LifeEnv::step(const float* action) {
+  return step(action, cleaning_.asks(action[3], state_.hours_since_cleaning, life_));
+}
+
+StepResult LifeEnv::step(const float* action, bool asks_clean) {
   const ClosedCycleControls requested{action_to_control(action[0], map_), action_to_control(action[1], map_),
                                       action_to_control(action[2], map_)};
   // The day's cleaning decision, read at its hour only.
-  const bool clean = scada_.decision && action[3] > kCleanThreshold;
+  const bool clean = scada_.decision && asks_clean;
   const double warm = sea_.warm[position_], cold = sea_.cold[position_];
   // The history: the readings and net kW of the hours before the one just ended.
   if (!warm_history_.empty()) {

@@ -11,6 +11,7 @@
 
 #include "core/env/env_config.hpp"
 #include "core/env/otec_env.hpp"
+#include "core/life/cleaning_action.hpp"
 #include "core/life/hourly_sea.hpp"
 #include "core/life/plant_life.hpp"
 
@@ -29,10 +30,6 @@ constexpr double kColdCentre = 6.0, kColdScale = 2.0;   // °C
 // The measured warm and deep water an observation shows, °C.
 inline double observed_warm(const float* observation) { return kWarmScale * observation[0] + kWarmCentre; }
 inline double observed_cold(const float* observation) { return kColdScale * observation[1] + kColdCentre; }
-
-// The cleaning decision: the fourth action above this (in [−1, 1]) at life.cleaning_hour asks
-// for a cleaning.
-constexpr float kCleanThreshold = 0.5F;
 
 // What the operator's SCADA shows at the start of an hour, in physical units: what the
 // observation encodes, and what the classical controllers read.
@@ -60,15 +57,21 @@ struct LifeHour {
 
 class LifeEnv {
  public:
-  // `sea` must outlive the env (the configs are copied). `sensor_seed` seeds the bias's walk. A
-  // life longer than the sea starts the sea over (give it the hours the run will take).
+  // `sea` must outlive the env (the configs are copied). Stream `sensor_stream` of `sensor_seed`
+  // draws the bias's walk. A life longer than the sea starts the sea over (give it the hours the
+  // run will take).
   LifeEnv(const HourlySea& sea, const LifeConfig& life, const EnvConfig& env, const LifeConditions& conditions,
-          const PlantLifeState& start, std::uint64_t sensor_seed);
+          const PlantLifeState& start, std::uint64_t sensor_seed, std::uint64_t sensor_stream);
 
   // A new episode. The first starts the life at the sea's first hour; later ones go on from
   // where the plant and the sea stand.
   const float* reset();
+  // The learner's action: the three setpoints and the cleaning decision as life.cleaning_action
+  // reads it.
   StepResult step(const float* action);
+  // The setpoints of `action` and an operator's own cleaning decision (the classical
+  // controllers), taken at a decision hour only.
+  StepResult step(const float* action, bool clean);
 
   int observation_size() const { return static_cast<int>(observation_.size()); }
   const PlantLifeState& state() const { return state_; }
@@ -82,6 +85,7 @@ class LifeEnv {
   void observe(double measured_warm, double measured_cold);
 
   const HourlySea& sea_;
+  const CleaningAction& cleaning_;
   LifeConfig life_;
   EnvConfig env_;
   LifeConditions conditions_;
