@@ -5,7 +5,7 @@
 # (the four seasons twice), beside the best classical controller (esc_schedule) and the
 # hindsight bound of the same seeds. Criterion: PPO's annual net MWh on the evaluation year.
 # Writes OUT/<setting>/ (life_annual.csv, life_scores.csv, config.resolved.yaml) and
-# OUT/sweep.csv, OUT/sweep.md (scripts/summarize_life_sweep.py).
+# OUT/sweep.csv, OUT/sweep.md (scripts/summarize_life_sweep.py); a setting already in OUT is kept.
 #   scripts/sweep_life_ppo.sh [OUT]        (default results/plant_life_sweep)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -27,6 +27,8 @@ settings=(
 for s in "${settings[@]}"; do
   read -r action gamma log_std n_steps batch <<<"$s"
   name="${action}_g${gamma}_ls${log_std}_n${n_steps}"
+  # A setting already in OUT is kept: an interrupted sweep goes on where it stopped.
+  if [ -f "$out/$name/life_annual.csv" ]; then echo "== $name (kept)"; continue; fi
   echo "== $name"
   build/otec-crl -q life configs/plant_life.yaml --out "$work/$name" --force \
     --set "experiment.methods=[ppo]" --set "experiment.seeds=[100,101,102,103,104,105,106,107,108,109]" \

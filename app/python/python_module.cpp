@@ -11,12 +11,16 @@
 #include <cstddef>
 #include <cstring>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/common/errors.hpp"
+#include "core/common/format.hpp"
 #include "core/experiment/checkpoint.hpp"
 #include "core/experiment/config.hpp"
+#include "core/experiment/life_protocol.hpp"
+#include "core/experiment/life_setup.hpp"
 #include "core/experiment/protocol.hpp"
 #include "core/sst/cf_time.hpp"
 
@@ -244,6 +248,137 @@ class Env {
   OtecEnv env_;
 };
 
+// The plant's life (docs/plant_life.md) as Python steps it. A seed is a life: reset with a seed
+// draws that seed's evaluation sea and sensor (the ones `otec-crl life` evaluates every method
+// of the seed on) and starts a freshly cleaned plant; reset without one starts the next episode
+// of the same life, the plant as it stands. `task` "" runs the whole evaluation year(s), each
+// hour under its season's conditions; a task's name runs that task's season alone under its
+// conditions (the task's evaluation season).
+class LifeEnvironment {
+ public:
+  LifeEnvironment(Config config, std::string task) : config_(std::move(config)), task_(std::move(task)) {
+    data_.site = life_climatology(config_);
+    for (const LifeTaskConfig& t : config_.life.tasks) {
+      data_.conditions.push_back({t.chlorinated, t.sensor_fault});
+      data_.names.push_back(t.name);
+      if (t.name == task_) task_index_ = data_.names.size() - 1;
+    }
+    if (!task_.empty() && !task_index_) {
+      throw InputError("task: '" + task_ + "' is not one of life.tasks (" + join(data_.names, ", ") + ")");
+    }
+  }
+
+  py::ssize_t observation_size() const { return life_observation_size(config_.life); }
+  std::vector<std::string> task_names() const { return data_.names; }
+  std::string config_yaml() const { return resolved_config_yaml(config_); }
+
+  py::tuple reset(std::optional<std::uint64_t> seed) {
+    if (seed || !life_.env) life_ = new_life(seed.value_or(0));
+    py::array_t<float> first = observation(life_.env->reset());  // before the reading: reset observes
+    return py::make_tuple(first, reading_info());
+  }
+
+  py::tuple step(const py::array_t<float, py::array::c_style | py::array::forcecast>& action) {
+    if (!life_.env) throw InputError("step() before reset()");
+    if (action.size() != kLifeActionSize) {
+      throw InputError("action: expected " + std::to_string(kLifeActionSize) + " values, got " +
+                       std::to_string(action.size()));
+    }
+    const float* a = action.data();
+    for (py::ssize_t i = 0; i < kLifeActionSize; ++i) {
+      if (!std::isfinite(a[i])) throw InputError("action: component " + std::to_string(i) + " is not finite");
+    }
+    const StepResult r = step_life(life_, a);
+    py::dict info = reading_info();
+    const LifeHour& h = life_.env->last_hour();
+    const HourOutcome& o = h.outcome;
+    // The hour just run, as it truly was (the observation shows only what was measured).
+    info["warm"] = h.warm, info["cold"] = h.cold, info["measured_warm"] = h.measured_warm;
+    info["fouling"] = o.fouling, info["sensor_bias"] = o.sensor_bias;
+    info["warm_flow"] = o.mean.warm_flow, info["cold_flow"] = o.mean.cold_flow;
+    info["evaporator_pressure"] = o.mean.evaporator_pressure;
+    info["net_kwh"] = o.net_kwh, info["gross_kwh"] = o.gross_kwh;
+    info["down"] = o.down, info["began_cleaning"] = o.began_cleaning, info["tripped"] = o.tripped;
+    return py::make_tuple(observation(r.observation), r.reward, false, r.truncated, info);
+  }
+
+  // The rewards of `actions` (n, 4) from a fresh life of `seed`, stepped in C++ alone: what a
+  // Python loop over step() must reproduce bit for bit.
+  py::array_t<double> rollout(const ActionArray& actions, std::uint64_t seed) {
+    const auto a = action_matrix(actions, kLifeActionSize);
+    Life life = new_life(seed);
+    life.env->reset();
+    std::vector<double> rewards;
+    for (Eigen::Index t = 0; t < a.cols(); ++t) {
+      const StepResult r = step_life(life, a.col(t).data());
+      rewards.push_back(r.reward);
+      if (r.truncated) life.env->reset();
+    }
+    return owned(rewards);
+  }
+
+ private:
+  struct Life {
+    std::unique_ptr<HourlySea> sea;  // on the heap: the env refers to it
+    std::unique_ptr<LifeEnv> env;
+  };
+
+  // One hour, under the conditions of the hour's season when the env runs the whole year.
+  StepResult step_life(Life& life, const float* action) const {
+    if (!task_index_) {
+      const long hour = life.sea->hour[static_cast<std::size_t>(life.env->hours()) % life.sea->hours()];
+      life.env->set_conditions(conditions_at(config_, data_, hour));
+    }
+    return life.env->step(action);
+  }
+
+  Life new_life(std::uint64_t seed) const {
+    const long hours = static_cast<long>(config_.life.eval_years) * kHoursPerYear;
+    Life life;
+    auto year = std::make_unique<HourlySea>(life_sea(config_, data_.site, 0, hours, seed, kLifeEvalSea));
+    life.sea = task_index_ ? std::make_unique<HourlySea>(season_of(*year, config_.life.tasks[*task_index_].months))
+                           : std::move(year);
+    if (life.sea->hours() == 0) throw InputError("task " + task_ + ": the sea has no hour in its months");
+    const LifeConditions& first =
+        task_index_ ? data_.conditions[*task_index_] : conditions_at(config_, data_, life.sea->hour.front());
+    life.env = std::make_unique<LifeEnv>(*life.sea, config_.life, config_.env, first,
+                                         new_plant_state(config_.life.fouling), seed, kLifeEvalSensor);
+    return life;
+  }
+
+  py::array_t<float> observation(const float* values) const {
+    py::array_t<float> out(observation_size());
+    std::memcpy(out.mutable_data(), values, static_cast<std::size_t>(observation_size()) * sizeof(float));
+    return out;
+  }
+
+  // What the SCADA shows at the start of the next hour, by name.
+  py::dict reading_info() const {
+    const ScadaReading& s = life_.env->scada();
+    py::dict info;
+    info["hour"] = s.hour, info["hour_of_day"] = s.hour_of_day, info["day_of_year"] = s.day_of_year;
+    info["decision"] = s.decision;
+    info["task"] = task_index_ ? task_ : data_.names[task_of_hour()];
+    info["reading_warm"] = s.warm, info["reading_cold"] = s.cold;
+    info["gross_kw"] = s.gross_kw, info["net_kw"] = s.net_kw;
+    info["hours_since_cleaning"] = s.hours_since_cleaning, info["cleaning_left"] = s.cleaning_left;
+    return info;
+  }
+
+  // The task whose months hold the next hour (the first for a month none holds).
+  std::size_t task_of_hour() const {
+    const long hour = life_.sea->hour[static_cast<std::size_t>(life_.env->hours()) % life_.sea->hours()];
+    const LifeConditions* c = &conditions_at(config_, data_, hour);
+    return static_cast<std::size_t>(c - data_.conditions.data());
+  }
+
+  Config config_;
+  std::string task_;
+  std::optional<std::size_t> task_index_;
+  LifeData data_;
+  Life life_;
+};
+
 py::array_t<float> owned(const Eigen::VectorXf& values) {
   py::array_t<float> out(values.size());
   if (values.size() > 0)
@@ -282,6 +417,11 @@ py::dict checkpoint_fields(const std::string& path) {
 
 }  // namespace
 }  // namespace otec::python
+
+// What make_life_env() runs without a config: configs/plant_life.yaml's data and plant.
+constexpr const char* kLifeDefaults =
+    "data: {sst: {files: /usr/share/ferret-vis/data/coads_climatology.cdf, variable: SST}}\n"
+    "env: {plant: closed_cycle}\n";
 
 PYBIND11_MODULE(_core, m) {
   using otec::python::Env;
@@ -329,6 +469,23 @@ PYBIND11_MODULE(_core, m) {
       .def("step", &Env::step, py::arg("action"))
       .def("rollout", &Env::rollout, py::arg("actions"))
       .def("mean_reward", &Env::mean_reward, py::arg("actions"));
+
+  py::class_<otec::python::LifeEnvironment>(m, "LifeEnv")
+      .def(py::init([](const std::optional<std::string>& file, const std::vector<std::string>& overrides,
+                       const std::string& task) {
+             // Without a file: configs/plant_life.yaml's data and plant (what the env depends on).
+             const otec::Config config =
+                 file ? otec::load_config(*file, overrides)
+                      : otec::load_config_text(kLifeDefaults, "(the plant life's defaults)", overrides);
+             return otec::python::LifeEnvironment(config, task);
+           }),
+           py::arg("config"), py::arg("overrides") = std::vector<std::string>{}, py::arg("task") = "")
+      .def_property_readonly("observation_size", &otec::python::LifeEnvironment::observation_size)
+      .def_property_readonly("task_names", &otec::python::LifeEnvironment::task_names)
+      .def_property_readonly("config_yaml", &otec::python::LifeEnvironment::config_yaml)
+      .def("reset", &otec::python::LifeEnvironment::reset, py::arg("seed") = py::none())
+      .def("step", &otec::python::LifeEnvironment::step, py::arg("action"))
+      .def("rollout", &otec::python::LifeEnvironment::rollout, py::arg("actions"), py::arg("seed"));
 
   m.def("checkpoint_fields", &otec::python::checkpoint_fields, py::arg("path"));
 }

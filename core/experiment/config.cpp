@@ -199,9 +199,11 @@ Config load_config(const std::filesystem::path& file, const std::vector<std::str
   return config;
 }
 
-Config load_config_text(const std::string& yaml, const std::string& origin) {
+Config load_config_text(const std::string& yaml, const std::string& origin, const std::vector<std::string>& overrides) {
   Config config;
-  const ConfigMarks marks = read_yaml_config_text(yaml, origin, [&config](ConfigVisitor& v) { describe(v, config); });
+  const DescribeRoot root = [&config](ConfigVisitor& v) { describe(v, config); };
+  const ConfigMarks marks = read_yaml_config_text(yaml, origin, root);
+  for (const auto& assignment : overrides) apply_override(assignment, root);
   validate_config(config, marks);
   return config;
 }

@@ -55,7 +55,8 @@ void describe(ConfigVisitor& v, Config& c);
 Config load_config(const std::filesystem::path& file, const std::vector<std::string>& overrides = {});
 
 // The same for config text (a checkpoint's), `origin` naming it in errors.
-Config load_config_text(const std::string& yaml, const std::string& origin);
+Config load_config_text(const std::string& yaml, const std::string& origin,
+                        const std::vector<std::string>& overrides = {});
 
 // Semantic checks (ranges, uniqueness); `marks` points errors at file:line:column.
 void validate_config(const Config& config, const ConfigMarks& marks);

@@ -5,6 +5,7 @@ Run by ctest (label python) with PYTHONPATH=build/python."""
 import csv
 import os
 import subprocess
+import sys
 import tempfile
 import unittest
 
@@ -305,6 +306,155 @@ class Checkpoints(unittest.TestCase):
     def test_a_file_that_is_not_a_checkpoint_raises_input_error(self):
         with self.assertRaisesRegex(otec_crl.InputError, "configs/paper.yaml"):
             otec_crl.load_checkpoint(PAPER)
+
+
+class PlantLife(unittest.TestCase):
+    """make_life_env: the plant's life through the Gymnasium API, against the C++ stepping and
+    the committed results/plant_life (whose evaluation year of seed 42 is the env's life 42)."""
+
+    CONFIG = os.path.join(SOURCE, "configs", "plant_life.yaml")
+    RUN = np.array([0.0, 0.0, 0.5, -1.0], dtype=np.float32)  # f_w = f_c = 0.5, u_e = 0.75, no cleaning
+
+    def test_spaces_and_episodes(self):
+        env = otec_crl.make_life_env(self.CONFIG)
+        self.assertEqual(env.observation_space.shape, (16 + 2 * 6,))
+        self.assertEqual(env.observation_space.dtype, np.float32)
+        self.assertEqual(env.action_space.shape, (4,))
+        self.assertEqual(env.action_names, ["warm_flow", "cold_flow", "evaporator_pressure", "clean"])
+        self.assertEqual(env.task_names, ["winter", "spring", "summer", "autumn"])
+        obs, info = env.reset(seed=42)
+        self.assertEqual(obs.dtype, np.float32)
+        self.assertTrue(env.observation_space.contains(obs))
+        self.assertEqual(info["life_seed"], 42)
+        self.assertGreater(info["reading_warm"], 15.0)  # the first reading, not an empty one
+        steps = 0
+        while True:
+            obs, reward, terminated, truncated, info = env.step(self.RUN)
+            steps += 1
+            self.assertFalse(terminated)
+            if truncated:
+                break
+        self.assertEqual(steps, 336)  # life.episode_hours
+        # The life goes on across episodes: the next one starts where the plant stands.
+        obs, info = env.reset()
+        self.assertEqual(info["hour"], 336)
+        self.assertEqual(info["hours_since_cleaning"], 336)
+        with self.assertRaises(RuntimeError):
+            otec_crl.make_life_env(self.CONFIG).step(self.RUN)
+
+    def test_python_steps_give_the_cpp_rollouts_rewards_bit_for_bit(self):
+        env = otec_crl.make_life_env(self.CONFIG)
+        rng = np.random.default_rng(5)
+        actions = rng.uniform(-1, 1, size=(700, 4)).astype(np.float32)
+        env.reset(seed=7)
+        rewards = []
+        for a in actions:
+            _, reward, _, truncated, _ = env.step(a)
+            rewards.append(reward)
+            if truncated:
+                env.reset()
+        np.testing.assert_array_equal(np.array(rewards), env.rollout_rewards(actions, seed=7))
+        # A seed is a life: the same seed the same sea, another seed another.
+        first = [otec_crl.make_life_env(self.CONFIG).reset(seed=s)[1]["reading_warm"] for s in (7, 7, 8)]
+        self.assertEqual(first[0], first[1])
+        self.assertNotEqual(first[0], first[2])
+
+    def test_life_42_is_the_evaluation_year_of_seed_42_in_the_committed_results(self):
+        trace = {}
+        with open(os.path.join(SOURCE, "results", "plant_life", "life_trace.csv")) as f:
+            for r in csv.DictReader(f):
+                if r["method"] == "esc_schedule" and r["seed"] == "42":
+                    trace[int(r["hour"])] = r
+        self.assertEqual(len(trace), 8760)
+        env = otec_crl.make_life_env(self.CONFIG)
+        _, info = env.reset(seed=42)
+        for hour in range(8760):
+            reading = info["reading_warm"]
+            _, _, _, truncated, info = env.step(self.RUN)
+            # The sea and the sensor do not depend on the controller.
+            self.assertEqual(info["warm"], float(trace[hour]["warm_c"]), hour)
+            self.assertEqual(info["cold"], float(trace[hour]["cold_c"]), hour)
+            self.assertEqual(reading, float(trace[hour]["measured_warm_c"]), hour)
+            if truncated:
+                _, reset_info = env.reset()
+                info.update(reading_warm=reset_info["reading_warm"])
+
+    def test_a_task_runs_its_season_under_its_conditions(self):
+        env = otec_crl.make_life_env(self.CONFIG, task="summer")
+        _, info = env.reset(seed=42)
+        self.assertEqual(info["task"], "summer")
+        year = otec_crl.make_life_env(self.CONFIG)
+        year.reset(seed=42)
+        # Untreated summer water fouls 4e-6 m² K/W a day; the chlorinated winter 5.5e-8.
+        for _ in range(48):
+            _, _, _, _, summer = env.step(self.RUN)
+            _, _, _, _, winter = year.step(self.RUN)
+        self.assertAlmostEqual((summer["fouling"] - 1.5e-5) / (47 / 24), 4e-6, delta=1e-7)
+        self.assertAlmostEqual((winter["fouling"] - 1.5e-5) / (47 / 24), 5.5e-8, delta=1e-8)
+        self.assertGreater(summer["warm"], winter["warm"] + 3.0)
+        with self.assertRaises(otec_crl.InputError) as e:
+            otec_crl.make_life_env(self.CONFIG, task="monsoon")
+        self.assertIn("task: 'monsoon' is not one of life.tasks", str(e.exception))
+        with self.assertRaises(otec_crl.InputError) as e:
+            otec_crl.make_life_env(life__cleaning_action="hourly")
+        self.assertIn("life.cleaning_action", str(e.exception))
+
+    def test_registered_with_gymnasium_when_it_is_importable(self):
+        # Gymnasium is not a Debian package: a stand-in with its register/make contract
+        # (entry points "module:function", keywords to the function) on the path.
+        with tempfile.TemporaryDirectory() as stub:
+            os.makedirs(os.path.join(stub, "gymnasium", "spaces"))
+            with open(os.path.join(stub, "gymnasium", "__init__.py"), "w") as f:
+                f.write(GYMNASIUM_STUB)
+            with open(os.path.join(stub, "gymnasium", "spaces", "__init__.py"), "w") as f:
+                f.write("from gymnasium import Box\n")
+            script = ("import gymnasium, numpy as np, otec_crl\n"
+                      "print(sorted(gymnasium.registry))\n"
+                      f"life = gymnasium.make('otec_crl/PlantLife-v0', config={self.CONFIG!r}, task='spring')\n"
+                      "obs, info = life.reset(seed=1)\n"
+                      "print(type(life).__name__, obs.shape, info['task'])\n"
+                      f"env = gymnasium.make('otec_crl/Otec-v0', config={SMOKE!r}, regime='T2')\n"
+                      "print(type(env).__name__, env.reset(seed=0)[0].shape)\n")
+            path = os.pathsep.join([stub, os.environ.get("PYTHONPATH", "")])
+            run = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True,
+                                 env=dict(os.environ, PYTHONPATH=path))
+            self.assertEqual(run.returncode, 0, run.stderr)
+            self.assertEqual(run.stdout.splitlines(), [
+                "['otec_crl/Otec-v0', 'otec_crl/PlantLife-v0']", "LifeEnv (28,) spring", "OtecEnv (4,)"])
+
+
+GYMNASIUM_STUB = """
+import importlib
+import numpy as np
+
+registry = {}
+
+
+class Env:
+    def reset(self, *, seed=None, options=None):
+        self.np_random = np.random.default_rng(seed)
+
+
+class Box:
+    def __init__(self, low, high, shape, dtype=np.float32):
+        self.shape, self.dtype = tuple(shape), np.dtype(dtype)
+        self.low, self.high = np.full(self.shape, low, self.dtype), np.full(self.shape, high, self.dtype)
+
+    def contains(self, x):
+        return x.shape == self.shape and bool(np.all(x >= self.low) and np.all(x <= self.high))
+
+
+def register(id, entry_point, **kwargs):
+    if id in registry:
+        raise ValueError("already registered: " + id)
+    registry[id] = (entry_point, kwargs.get("kwargs", {}))
+
+
+def make(id, **kwargs):
+    entry_point, defaults = registry[id]
+    module, name = entry_point.split(":")
+    return getattr(importlib.import_module(module), name)(**dict(defaults, **kwargs))
+"""
 
 
 class Errors(unittest.TestCase):

@@ -1,10 +1,15 @@
-"""otec-crl in Python: the OTEC environment with the Gymnasium API, the thermal regimes as
-numpy arrays, and checkpoints with their policy (docs/python.md).
+"""otec-crl in Python: the OTEC environments with the Gymnasium API — one regime's monthly
+samples, and the closed-cycle plant's life hour by hour —, the thermal regimes as numpy arrays,
+and checkpoints with their policy (docs/python.md).
 
     import otec_crl
     env = otec_crl.make_env("configs/paper.yaml", "T2", split="eval")
     obs, info = env.reset(seed=0)
     obs, reward, terminated, truncated, info = env.step(env.action_space.sample())
+    life = otec_crl.make_life_env()          # or gymnasium.make("otec_crl/PlantLife-v0")
+
+With Gymnasium installed, importing otec_crl registers "otec_crl/Otec-v0" (make_env's
+arguments as keywords) and "otec_crl/PlantLife-v0" (make_life_env's).
 
 The environment, the regimes and the rewards are the C++ trainer's own (the extension
 module ``otec_crl._core``); this file adds the Gymnasium surface and the policy.
@@ -19,8 +24,8 @@ import numpy as np
 from . import _core
 from ._core import InputError, RunError
 
-__all__ = ["Box", "Checkpoint", "Experiment", "InputError", "OtecEnv", "RunError", "load_checkpoint", "make_env",
-           "regimes"]
+__all__ = ["Box", "Checkpoint", "Experiment", "InputError", "LifeEnv", "OtecEnv", "RunError", "load_checkpoint",
+           "make_env", "make_life_env", "regimes"]
 
 try:
     import gymnasium
@@ -222,6 +227,108 @@ class OtecEnv(_EnvBase):
         return self._env
 
 
+class LifeEnv(_EnvBase):
+    """Gymnasium environment of the closed-cycle plant's life, hour by hour; see make_life_env.
+
+    Observation: what the operator's SCADA shows (measured warm and deep water, last hour's
+    gross and net kW, the setpoints in force, both pressures, hours since cleaning, a cleaning
+    under way, hours since recalibration, the clock, life.history_hours of history), float32,
+    on fixed scales. Action: warm flow, cold flow and evaporator pressure in [-1, 1] and the
+    cleaning decision as life.cleaning_action reads it (at life.cleaning_hour once a day).
+    Reward: the hour's net kWh / closed_cycle.reward_scale_kw, less life.trip_penalty for an
+    hour the pumps ran while the cycle stalled. An episode is life.episode_hours, truncated,
+    never terminated; the plant's life goes on across episodes. reset(seed=s) starts a new
+    life: seed s's evaluation sea and sensor (the ones ``otec-crl life`` evaluates seed s on)
+    and a freshly cleaned plant; reset() without a seed goes on with the same life.
+    """
+
+    metadata = {"render_modes": []}
+    action_names = ["warm_flow", "cold_flow", "evaporator_pressure", "clean"]
+
+    def __init__(self, config=None, task=None, render_mode=None, **overrides):
+        if render_mode is not None:
+            raise ValueError(f"render_mode: {render_mode!r} is not supported; this environment draws nothing (None)")
+        self.render_mode = None
+        self.task = task
+        path = None if config is None else os.fspath(config)
+        self._env = _core.LifeEnv(path, _set_items(overrides), task or "")
+        self.observation_space = Box(-np.inf, np.inf, shape=(self._env.observation_size,), dtype=np.float32)
+        self.action_space = Box(-1.0, 1.0, shape=(len(self.action_names),), dtype=np.float32)
+        self._ended = True
+        self._life_seed = None
+        if gymnasium is None:
+            self.np_random = np.random.default_rng()
+
+    @property
+    def task_names(self):
+        """life.tasks' names: the seasons make_life_env(task=...) can run alone."""
+        return list(self._env.task_names)
+
+    @property
+    def config_yaml(self):
+        """The resolved config, every key with its value, as `otec-crl config` prints it."""
+        return self._env.config_yaml
+
+    def reset(self, *, seed=None, options=None):
+        if gymnasium is not None:
+            super().reset(seed=seed)
+        elif seed is not None:
+            self.np_random = np.random.default_rng(seed)
+        if seed is None and self._life_seed is None:
+            seed = 0  # the first life of an unseeded environment
+        if seed is not None:
+            self._life_seed = int(seed)
+        obs, info = self._open_env().reset(seed)
+        info["life_seed"] = self._life_seed
+        self._ended = False
+        return obs, info
+
+    def step(self, action):
+        if self._ended:
+            raise RuntimeError("step() after the episode ended (or before reset()): call reset()")
+        obs, reward, terminated, truncated, info = self._open_env().step(action)
+        self._ended = terminated or truncated
+        return obs, reward, terminated, truncated, info
+
+    def render(self):
+        return None
+
+    def close(self):
+        self._env = None
+
+    def rollout_rewards(self, actions, seed=0):
+        """The rewards of (n, 4) actions through a new life of `seed` (episodes back to back),
+        stepped in C++ without Python; this environment's own life is left as it is."""
+        return self._open_env().rollout(actions, seed)
+
+    def _open_env(self):
+        if self._env is None:
+            raise RuntimeError("the environment is closed")
+        return self._env
+
+
+def make_life_env(config=None, task=None, render_mode=None, **overrides):
+    """The closed-cycle plant's life hour by hour (docs/plant_life.md), from `config` (a YAML
+    path such as configs/plant_life.yaml; None: that file's data and plant, the rest defaults) with
+    --set style keyword overrides (``life__cleaning_action="interval"``). task=None runs the
+    evaluation year(s), each hour under its season's conditions; a life.tasks name runs that
+    season alone under its conditions.
+    """
+    return LifeEnv(config, task, render_mode, **overrides)
+
+
+def _register_with_gymnasium():
+    """gymnasium.make("otec_crl/Otec-v0", config=..., regime=...) and
+    gymnasium.make("otec_crl/PlantLife-v0"), as users of every other benchmark expect."""
+    if gymnasium is None:
+        return
+    registered = getattr(gymnasium, "registry", {})
+    for env_id, entry_point in (("otec_crl/Otec-v0", "otec_crl:make_env"),
+                                ("otec_crl/PlantLife-v0", "otec_crl:make_life_env")):
+        if env_id not in registered:
+            gymnasium.register(id=env_id, entry_point=entry_point)
+
+
 class Checkpoint:
     """A checkpoint (after_<task>.nc) with the actor as numpy arrays and its policy.
 
@@ -272,3 +379,6 @@ def _layers(flat, inputs, hidden, outputs, offset):
 def load_checkpoint(path):
     """Reads a checkpoint file; raises InputError naming it if it is not one."""
     return Checkpoint(_core.checkpoint_fields(os.fspath(path)))
+
+
+_register_with_gymnasium()
