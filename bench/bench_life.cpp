@@ -14,7 +14,8 @@ using namespace otec;
 const Config& life_config() {
   static const Config config = [] {
     Config c = load_config(std::string(OTEC_SOURCE_DIR) + "/configs/closed_cycle.yaml");
-    c.ppo.gamma = 0.99;  // the life is a control problem: discounted
+    c.ppo.gamma = 0.99;                    // the life is a control problem: discounted
+    c.life.cleaning_action = "threshold";  // so that BM_PlantYear's −1 never cleans
     return c;
   }();
   return config;

@@ -8,10 +8,12 @@ data:
   sst: {files: /usr/share/ferret-vis/data/coads_climatology.cdf, variable: SST}
 env: {plant: closed_cycle}
 # PPO for a control problem: discounted (γ 0.998, a horizon of weeks, as long as a cleaning
-# takes to pay off), rollouts of 2048 steps in minibatches of 256, SB3's default 64 × 64
-# networks, the squashed Gaussian from log σ = −1.
+# takes to pay off), rollouts of 16384 steps (98 days) in minibatches of 1024, SB3's default
+# 64 × 64 networks, the squashed Gaussian from log σ = −1; the cleaning action is the run
+# between cleanings (life.cleaning_action: interval, the default). Chosen by
+# scripts/sweep_life_ppo.sh on seeds 100-109 (results/plant_life_sweep, docs/plant_life.md).
 network: {hidden: [64, 64], distribution: tanh_gaussian, log_std_init: -1.0}
-ppo: {gamma: 0.998, n_steps: 2048, batch_size: 256}
+ppo: {gamma: 0.998, n_steps: 16384, batch_size: 1024}
 experiment:
   timesteps_per_task: 125000
   methods: [ppo, ppo_ewc, ppo_online_ewc, ppo_l2, ppo_l2_init, ppo_mas, ppo_si, ppo_bc, ppo_agem, ppo_packnet,

@@ -26,7 +26,8 @@ def summarize(out):
         annual_path = os.path.join(out, name, "life_annual.csv")
         if not os.path.isfile(annual_path):
             continue
-        action, gamma, log_std, n_steps = re.fullmatch(r"(\w+?)_g(.*)_ls(.*)_n(\d+)", name).groups()
+        action, gamma, log_std, n_steps, hidden, steps = re.fullmatch(
+            r"(\w+?)_g([\d.]+)_ls([-\d.]+)_n(\d+)(?:_h([\dx]+))?(?:_t(\d+))?", name).groups()
         annual = {}  # method -> rows
         for r in csv.DictReader(open(annual_path)):
             annual.setdefault(r["method"], []).append(r)
@@ -45,7 +46,7 @@ def summarize(out):
         bound = mean_sd([float(r["net_mwh"]) for r in annual["hindsight"]])
         rows.append({
             "setting": name, "cleaning_action": action, "gamma": gamma, "log_std_init": log_std,
-            "n_steps": n_steps, "n": len(net), "annual_mwh_mean": m, "annual_mwh_sd": s,
+            "n_steps": n_steps, "hidden": hidden or "64x64", "steps_per_task": steps or "125000", "n": len(net), "annual_mwh_mean": m, "annual_mwh_sd": s,
             "cleanings_mean": statistics.mean(cleanings), "cleanings_min": min(cleanings),
             "cleanings_max": max(cleanings),
             "availability_mean": statistics.mean(float(r["availability"]) for r in ppo),
@@ -60,13 +61,14 @@ def summarize(out):
         w.writeheader()
         w.writerows(rows)
     lines = [
-        "| cleaning action | γ | log σ₀ | n_steps | PPO annual MWh | cleanings/yr (min–max) | availability "
+        "| cleaning action | γ | log σ₀ | n_steps | hidden | steps/task | PPO annual MWh | cleanings/yr (min–max) | availability "
         "| own seasons MWh | PI+ESC+schedule MWh | hindsight MWh |",
-        "|---|---|---|---|---|---|---|---|---|---|",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in rows:
         lines.append(
-            f"| {r['cleaning_action']} | {r['gamma']} | {r['log_std_init']} | {r['n_steps']} "
+            f"| {r['cleaning_action']} | {r['gamma']} | {r['log_std_init']} | {r['n_steps']} | {r['hidden']} "
+            f"| {r['steps_per_task']} "
             f"| {r['annual_mwh_mean']:.1f} ± {r['annual_mwh_sd']:.1f} "
             f"| {r['cleanings_mean']:.1f} ({r['cleanings_min']:.0f}–{r['cleanings_max']:.0f}) "
             f"| {100 * r['availability_mean']:.1f} % | {r['own_seasons_mwh_mean']:.1f} ± {r['own_seasons_mwh_sd']:.1f} "

@@ -273,7 +273,7 @@ TEST_CASE("the life environment observes what was measured, truncates episodes a
   REQUIRE(e.observation_size() == kLifeObservationBase + 2 * life.history_hours);
   const float* obs = e.reset();
   CHECK(obs[0] == Approx((sea.warm[0] - 26.0) / 3.0));
-  const float run[kLifeActionSize] = {0.0F, 0.0F, 0.5F, -1.0F};  // controls 0.5, 0.5, 0.75; no cleaning
+  const float run[kLifeActionSize] = {0.0F, 0.0F, 0.5F, -1.0F};  // controls 0.5, 0.5, 0.75; a cleaning after 5 days
   for (int h = 0; h < 47; ++h) REQUIRE(!e.step(run).truncated);
   const StepResult last = e.step(run);
   CHECK(last.truncated);
@@ -299,6 +299,7 @@ TEST_CASE("the life environment observes what was measured, truncates episodes a
 
 TEST_CASE("the fourth action cleans, and pumping while the cycle stalls is a trip and is penalised", "[life]") {
   LifeConfig life;
+  life.cleaning_action = "threshold";  // a cleaning when the fourth value is above 0.5
   const EnvConfig env = closed_cycle_env();
   const HourlySea sea = generate_sea(flat_site(27.0, 8.3), ForcingConfig{}, 0, 100, 1, 0);
   LifeEnv e(sea, life, env, {}, new_plant_state(life.fouling), 1, 0);
@@ -322,8 +323,7 @@ TEST_CASE("the fourth action cleans, and pumping while the cycle stalls is a tri
 }
 
 TEST_CASE("the interval cleaning action cleans once the plant has run the interval it asks for", "[life]") {
-  LifeConfig life;
-  life.cleaning_action = "interval";
+  LifeConfig life;  // cleaning_action: interval, the default
   life.cleaning_interval_days = {5.0, 45.0};
   const CleaningAction& interval = cleaning_action_of("interval");
   // −1 → 5 days, 0 → 25 days, 1 → 45 days; outside [−1, 1] clipped.

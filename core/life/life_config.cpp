@@ -98,11 +98,11 @@ void describe(ConfigVisitor& v, LifeConfig& c) {
       "hour of the day (0-23) at which the cleaning decision (the fourth action) is read", "8");
   v.field(added_key({"cleaning_action",
                      &c.cleaning_action,
-                     "the fourth action: threshold (clean if > 0.5 at cleaning_hour) or interval (the run "
-                     "between cleanings it asks for, over cleaning_interval_days)",
+                     "the fourth action: interval (the run between cleanings it asks for, over "
+                     "cleaning_interval_days) or threshold (clean if > 0.5 at cleaning_hour)",
                      false,
-                     {"threshold", "interval"}},
-                    "threshold"));
+                     {"interval", "threshold"}},
+                    "interval"));
   key(v, "cleaning_interval_days", &c.cleaning_interval_days,
       "[shortest, longest] run between cleanings the interval action spans, days, 0 < shortest <= longest", "[5, 60]");
   key(v, "trip_penalty", &c.trip_penalty, "reward units per hour the pumps run while the cycle stalls, ≥ 0", "1");

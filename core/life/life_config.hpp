@@ -107,11 +107,11 @@ struct LifeConfig {
   // The hour of the day (the life's clock) at which the cleaning decision is read: a plant
   // decides its cleanings once a day, at a shift's start (an estimate of practice), not hourly.
   int cleaning_hour = 8;
-  // What the fourth action means (core/life/cleaning_action.hpp): `threshold`, clean when it is
-  // above 0.5 at cleaning_hour; `interval`, the run length between cleanings it asks for, mapped
-  // from [−1, 1] onto cleaning_interval_days, the plant cleaned at cleaning_hour once it has run
-  // that long.
-  std::string cleaning_action = "threshold";
+  // What the fourth action means (core/life/cleaning_action.hpp): `interval`, the run length
+  // between cleanings it asks for, mapped from [−1, 1] onto cleaning_interval_days, the plant
+  // cleaned at cleaning_hour once it has run that long; `threshold`, clean when it is above 0.5
+  // at cleaning_hour. PPO's sweep (docs/plant_life.md) chose interval.
+  std::string cleaning_action = "interval";
   std::vector<double> cleaning_interval_days = {5.0, 60.0};  // [shortest, longest] run, days
   double trip_penalty = 1.0;  // reward units per hour the pumps run while the cycle stalls (estimate)
 };

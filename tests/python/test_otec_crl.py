@@ -313,7 +313,7 @@ class PlantLife(unittest.TestCase):
     the committed results/plant_life (whose evaluation year of seed 42 is the env's life 42)."""
 
     CONFIG = os.path.join(SOURCE, "configs", "plant_life.yaml")
-    RUN = np.array([0.0, 0.0, 0.5, -1.0], dtype=np.float32)  # f_w = f_c = 0.5, u_e = 0.75, no cleaning
+    RUN = np.array([0.0, 0.0, 0.5, 1.0], dtype=np.float32)  # f_w = f_c = 0.5, u_e = 0.75, clean after 60 days
 
     def test_spaces_and_episodes(self):
         env = otec_crl.make_life_env(self.CONFIG)
