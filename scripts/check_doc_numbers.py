@@ -300,8 +300,11 @@ def plant_life_table():
     best_learner = max(learners, key=lambda m: mean(net[m]))
     shown = [("hindsight", "hindsight bound"), (best, None), ("design_schedule", "design point + schedule"),
              ("gain_scheduled", "gain-scheduled + schedule"), ("rls_model", "RLS model-based"),
-             (best_learner, None), ("multitask", "multitask reference"), ("ppo", "PPO")]
-    names = {"esc_schedule": "PI + ESC + schedule", "ppo_packnet": "PPO+PackNet"}
+             (best_learner, None), ("multitask", "multitask reference"), ("single_task", "single-task reference")]
+    if best_learner != "ppo":
+        shown.append(("ppo", "PPO"))
+    names = {"esc_schedule": "PI + ESC + schedule", "design_schedule": "design point + schedule",
+             "gain_scheduled": "gain-scheduled + schedule", "rls_model": "RLS model-based"}
     out = ["| | net MWh/yr | cleanings/yr | against " + names.get(best, best) + " |", "|---|---|---|---|"]
     for method, label in shown:
         if method == best:
@@ -309,11 +312,40 @@ def plant_life_table():
         elif method == "hindsight":
             against = "(a bound)"
         else:
-            against = f"{signed(mean(net[method]) - mean(net[best]), 1)}, Holm p {adjusted[method]:.3f}"
+            p = adjusted[method]
+            against = f"{signed(mean(net[method]) - mean(net[best]), 1)}, Holm p " + (
+                "< 0.001" if p < 0.001 else f"{p:.3f}")
         if method == best_learner:
-            label = names.get(method, method) + " (best learner)"
+            label = learner_name(method) + " (best learner)"
         out.append(f"| {label} | {fixed(mean(net[method]), 1)} ± {fixed(sample_std(net[method]), 1)} | "
                    f"{fixed(mean(cleanings[method]), 1)} | {against} |")
+    return out
+
+
+LEARNER_NAMES = {"ewc": "EWC", "online_ewc": "online EWC", "l2": "L2", "l2_init": "L2-init", "mas": "MAS",
+                 "si": "SI", "bc": "BC", "agem": "A-GEM", "packnet": "PackNet"}
+
+
+def learner_name(method):
+    """ppo_packnet -> PPO+PackNet, as the reports name the methods."""
+    if method == "ppo":
+        return "PPO"
+    return "PPO+" + LEARNER_NAMES[method.removeprefix("ppo_")]
+
+
+def plant_life_sweep_table():
+    """docs/plant_life.md: results/plant_life_sweep/sweep.csv, every setting, best first."""
+    sweep = sorted(rows("plant_life_sweep", "sweep.csv"), key=lambda r: -float(r["annual_mwh_mean"]))
+    out = ["| cleaning action | γ | log σ₀ | rollout | network | steps/task | PPO MWh/yr | cleanings/yr (range) | "
+           "availability | PI + ESC + schedule | hindsight bound |", "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for r in sweep:
+        out.append(
+            f"| {r['cleaning_action']} | {r['gamma']} | {r['log_std_init']} | {r['n_steps']} | {r['hidden']} "
+            f"| {int(r['steps_per_task']):,} | {fixed(float(r['annual_mwh_mean']), 1)} ± "
+            f"{fixed(float(r['annual_mwh_sd']), 1)} | {fixed(float(r['cleanings_mean']), 1)} "
+            f"({float(r['cleanings_min']):.0f}–{float(r['cleanings_max']):.0f}) "
+            f"| {fixed(100 * float(r['availability_mean']), 1)} % | {fixed(float(r['esc_schedule_mwh_mean']), 1)} "
+            f"| {fixed(float(r['hindsight_mwh_mean']), 1)} |")
     return out
 
 
@@ -326,6 +358,7 @@ TABLES = {
     "closed_cycle_sweep": closed_cycle_sweep_table,
     "nonstationary": nonstationary_table,
     "plant_life": plant_life_table,
+    "plant_life_sweep": plant_life_sweep_table,
 }
 MARK = re.compile(r"<!-- check: ([a-z_]+) -->")
 

@@ -251,3 +251,34 @@ TEST_CASE("one seed of configs/plant_life.yaml reproduces its rows of the commit
   }
   std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("seed 100 of two settings of the PPO sweep reproduces its rows of the committed results/plant_life_sweep",
+          "[paper][cli][life]") {
+  const auto dir = std::filesystem::temp_directory_path() / "otec_life_sweep_rows";
+  std::filesystem::remove_all(dir);
+  const std::string config = std::string(OTEC_SOURCE_DIR) + "/configs/plant_life.yaml";
+  const std::filesystem::path committed = std::string(OTEC_SOURCE_DIR) + "/results/plant_life_sweep";
+  // The chosen setting (configs/plant_life.yaml's own) and the threshold action it replaced.
+  const std::pair<const char*, const char*> settings[] = {
+      {"interval_g0.998_ls-1_n16384", ""},
+      {"threshold_g0.998_ls-1_n2048",
+       " --set life.cleaning_action=threshold --set ppo.n_steps=2048 --set ppo.batch_size=256"}};
+  for (const auto& [name, flags] : settings) {
+    const std::filesystem::path out = dir / name;
+    REQUIRE(run_cli("-q life " + config + " --out " + out.string() +
+                    " --set \"experiment.methods=[ppo]\" --set \"experiment.seeds=[100]\" "
+                    "--set \"life.controllers=[esc_schedule]\" --set \"life.trace_methods=[]\"" +
+                    flags)
+                .status == 0);
+    for (const char* file : {"life_annual.csv", "life_scores.csv"}) {
+      std::vector<std::string> theirs;
+      for (const auto& row : lines(slurp(committed / name / file))) {
+        if (row.rfind("method,", 0) == 0 || row.find(",0,100,") != std::string::npos) theirs.push_back(row);
+      }
+      otec::test::check_rows_against_committed(
+          lines(slurp(out / file)), theirs,
+          (committed / name / file).string() + " (regenerate with scripts/sweep_life_ppo.sh if a change is intended)");
+    }
+  }
+  std::filesystem::remove_all(dir);
+}

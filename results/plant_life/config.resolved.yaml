@@ -94,8 +94,8 @@ network:
   distribution: "tanh_gaussian"
 ppo:
   learning_rate: 3e-04
-  n_steps: 2048
-  batch_size: 256
+  n_steps: 16384
+  batch_size: 1024
   n_epochs: 10
   gamma: 0.998
   gae_lambda: 0.95
