@@ -268,21 +268,20 @@ TEST_CASE("control holds the setpoint over missing and implausible readings, fla
   INFO(r.err);
   REQUIRE(r.status == 0);
   const std::string control = "-q control --checkpoint " + dir.file("t/checkpoints/ppo_l0_s1/after_T1.nc");
-  {
-    std::ofstream in(dir.path() / "gaps.csv");
-    in << "time,warm_c,cold_c\n"
-          "h1,27.0,4.4\nh2,27.2,4.4\nh3,,4.4\nh4,27.6,4.4\nh5,27.4,nan\nh6,45,4.4\nh7,27.5,-9\nh8,27.1,4.5,1\n";
-  }
+  // Eight hours of readings, the last one's line `last`.
+  const auto write_gaps = [&dir](const std::string& last) {
+    std::ofstream(dir.path() / "gaps.csv")
+        << "time,warm_c,cold_c\nh1,27.0,4.4\nh2,27.2,4.4\nh3,,4.4\nh4,27.6,4.4\nh5,27.4,nan\nh6,45,4.4\n"
+           "h7,27.5,-9\n"
+        << last << "\n";
+  };
+  write_gaps("h8,27.1,4.5,1");
   const auto c = run_cli(control + " --input " + dir.file("gaps.csv"));
   INFO(c.err);
   REQUIRE(c.status == 0);
   // A line of the wrong width is one more bad reading, in a file as on a stream.
   CHECK(row_fields(c.out, "8").back() == "4 fields, the header has 3");
-  {
-    std::ofstream in(dir.path() / "gaps.csv");
-    in << "time,warm_c,cold_c\n"
-          "h1,27.0,4.4\nh2,27.2,4.4\nh3,,4.4\nh4,27.6,4.4\nh5,27.4,nan\nh6,45,4.4\nh7,27.5,-9\nh8,27.1,4.5\n";
-  }
+  write_gaps("h8,27.1,4.5");
   const auto g = run_cli(control + " --input " + dir.file("gaps.csv"));
   INFO(g.err);
   REQUIRE(g.status == 0);

@@ -148,7 +148,39 @@ def regimes(config, **overrides):
     return _experiment(config, overrides).regimes()
 
 
-class OtecEnv(_EnvBase):
+class _NativeEnv(_EnvBase):
+    """What both environments share: a C++ environment (``self._env``) behind the Gymnasium
+    contract — step() only inside an episode, no rendering, close() releases it."""
+
+    metadata = {"render_modes": []}
+
+    def _seed(self, seed):
+        """reset()'s seed seeds ``np_random``, as gymnasium.Env.reset does."""
+        if gymnasium is not None:
+            super().reset(seed=seed)
+        elif seed is not None:
+            self.np_random = np.random.default_rng(seed)
+
+    def step(self, action):
+        if self._ended:
+            raise RuntimeError("step() after the episode ended (or before reset()): call reset()")
+        obs, reward, terminated, truncated, info = self._open_env().step(action)
+        self._ended = terminated or truncated
+        return obs, reward, terminated, truncated, info
+
+    def render(self):
+        return None
+
+    def close(self):
+        self._env = None
+
+    def _open_env(self):
+        if self._env is None:
+            raise RuntimeError("the environment is closed")
+        return self._env
+
+
+class OtecEnv(_NativeEnv):
     """Gymnasium environment over one regime split; see make_env.
 
     Observation: the standardized window features (and T_c with features.cold_water),
@@ -158,8 +190,6 @@ class OtecEnv(_EnvBase):
     deterministic: reset's seed only seeds ``np_random``; options={"position": k} starts
     the episode at sample k.
     """
-
-    metadata = {"render_modes": []}
 
     def __init__(self, experiment, regime, split="train", render_mode=None):
         if render_mode is not None:
@@ -191,27 +221,11 @@ class OtecEnv(_EnvBase):
         return list(self._env.action_names)
 
     def reset(self, *, seed=None, options=None):
-        if gymnasium is not None:
-            super().reset(seed=seed)
-        elif seed is not None:
-            self.np_random = np.random.default_rng(seed)
+        self._seed(seed)
         position = int((options or {}).get("position", 0))
         obs, info = self._open_env().reset(position)
         self._ended = False
         return obs, info
-
-    def step(self, action):
-        if self._ended:
-            raise RuntimeError("step() after the episode ended (or before reset()): call reset()")
-        obs, reward, terminated, truncated, info = self._open_env().step(action)
-        self._ended = terminated or truncated
-        return obs, reward, terminated, truncated, info
-
-    def render(self):
-        return None
-
-    def close(self):
-        self._env = None
 
     def rollout_rewards(self, actions):
         """The rewards of (n, 3) actions from sample 0, stepped in C++ without Python."""
@@ -221,13 +235,8 @@ class OtecEnv(_EnvBase):
         """`otec-crl eval`'s number for one action per sample: mean reward (Eq. 15)."""
         return self._open_env().mean_reward(actions)
 
-    def _open_env(self):
-        if self._env is None:
-            raise RuntimeError("the environment is closed")
-        return self._env
 
-
-class LifeEnv(_EnvBase):
+class LifeEnv(_NativeEnv):
     """Gymnasium environment of the closed-cycle plant's life, hour by hour; see make_life_env.
 
     Observation: what the operator's SCADA shows (measured warm and deep water, last hour's
@@ -242,7 +251,6 @@ class LifeEnv(_EnvBase):
     and a freshly cleaned plant; reset() without a seed goes on with the same life.
     """
 
-    metadata = {"render_modes": []}
     action_names = ["warm_flow", "cold_flow", "evaporator_pressure", "clean"]
 
     def __init__(self, config=None, task=None, render_mode=None, **overrides):
@@ -270,10 +278,7 @@ class LifeEnv(_EnvBase):
         return self._env.config_yaml
 
     def reset(self, *, seed=None, options=None):
-        if gymnasium is not None:
-            super().reset(seed=seed)
-        elif seed is not None:
-            self.np_random = np.random.default_rng(seed)
+        self._seed(seed)
         if seed is None and self._life_seed is None:
             seed = 0  # the first life of an unseeded environment
         if seed is not None:
@@ -283,28 +288,10 @@ class LifeEnv(_EnvBase):
         self._ended = False
         return obs, info
 
-    def step(self, action):
-        if self._ended:
-            raise RuntimeError("step() after the episode ended (or before reset()): call reset()")
-        obs, reward, terminated, truncated, info = self._open_env().step(action)
-        self._ended = terminated or truncated
-        return obs, reward, terminated, truncated, info
-
-    def render(self):
-        return None
-
-    def close(self):
-        self._env = None
-
     def rollout_rewards(self, actions, seed=0):
         """The rewards of (n, 4) actions through a new life of `seed` (episodes back to back),
         stepped in C++ without Python; this environment's own life is left as it is."""
         return self._open_env().rollout(actions, seed)
-
-    def _open_env(self):
-        if self._env is None:
-            raise RuntimeError("the environment is closed")
-        return self._env
 
 
 def make_life_env(config=None, task=None, render_mode=None, **overrides):
