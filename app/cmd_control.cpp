@@ -3,7 +3,6 @@
 // setpoints and the plant model's prediction per row (core/experiment/control_session.hpp).
 #include <spdlog/spdlog.h>
 
-#include <cmath>
 #include <fstream>
 #include <iostream>
 

@@ -7,6 +7,7 @@
 #include <pybind11/stl.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstring>
@@ -256,13 +257,10 @@ class Env {
 // conditions (the task's evaluation season).
 class LifeEnvironment {
  public:
-  LifeEnvironment(Config config, std::string task) : config_(std::move(config)), task_(std::move(task)) {
-    data_.site = life_climatology(config_);
-    for (const LifeTaskConfig& t : config_.life.tasks) {
-      data_.conditions.push_back({t.chlorinated, t.sensor_fault});
-      data_.names.push_back(t.name);
-      if (t.name == task_) task_index_ = data_.names.size() - 1;
-    }
+  LifeEnvironment(Config config, std::string task)
+      : config_(std::move(config)), task_(std::move(task)), data_(life_tasks(config_)) {
+    const auto at = std::find(data_.names.begin(), data_.names.end(), task_);
+    if (at != data_.names.end()) task_index_ = static_cast<std::size_t>(at - data_.names.begin());
     if (!task_.empty() && !task_index_) {
       throw InputError("task: '" + task_ + "' is not one of life.tasks (" + join(data_.names, ", ") + ")");
     }

@@ -12,17 +12,9 @@ namespace {
 
 const char* const kFeatureColumns[kFeatureCount] = {"sst_mean", "sst_std", "sst_min", "sst_max"};
 
-std::optional<std::size_t> find_column(const std::vector<std::string>& header, const std::string& name) {
-  for (std::size_t c = 0; c < header.size(); ++c) {
-    if (header[c] == name) return c;
-  }
-  return std::nullopt;
-}
-
-std::size_t need_column(const std::vector<std::string>& header, const std::string& name, const std::string& source) {
-  const auto c = find_column(header, name);
-  if (!c) throw InputError(source + ": no column '" + name + "'");
-  return *c;
+std::optional<std::size_t> optional_column(const CsvFile& header, const std::string& name) {
+  if (!header.has_column(name)) return std::nullopt;
+  return header.column(name);
 }
 
 }  // namespace
@@ -41,19 +33,19 @@ const char* row_status_name(RowStatus status) {
 
 ControlSession::ControlSession(const PolicySetpoints& policy, int window_steps, const std::string& header_line,
                                const std::string& source, const ReadingLimits& limits)
-    : policy_(policy),
-      window_steps_(static_cast<std::size_t>(std::max(window_steps, 1))),
-      limits_(limits),
-      input_header_(csv_fields(header_line, source + ":1")),
-      cold_column_(need_column(input_header_, "cold_c", source)),
-      time_column_(find_column(input_header_, "time")),
-      warm_column_(find_column(input_header_, "warm_c")) {
-  if (find_column(input_header_, "sst_mean")) {
+    : policy_(policy), window_steps_(static_cast<std::size_t>(std::max(window_steps, 1))), limits_(limits) {
+  // The header alone, as a CSV file without rows: its column lookup names the source in errors.
+  const CsvFile header = CsvFile::parse(header_line, source);
+  input_header_ = header.header();
+  cold_column_ = header.column("cold_c");
+  time_column_ = optional_column(header, "time");
+  warm_column_ = optional_column(header, "warm_c");
+  if (header.has_column("sst_mean")) {
     // The window's features as given (e.g. from a gridded SST product around the site);
     // warm_c, when present, is the water at the plant's warm intake.
-    for (const char* name : kFeatureColumns) feature_columns_.push_back(need_column(input_header_, name, source));
+    for (const char* name : kFeatureColumns) feature_columns_.push_back(header.column(name));
   } else {
-    warm_column_ = need_column(input_header_, "warm_c", source);
+    warm_column_ = header.column("warm_c");
   }
   header_ = {"row"};
   if (time_column_) header_.emplace_back("time");

@@ -13,13 +13,18 @@
 
 namespace otec {
 
-LifeData prepare_life(const Config& config) {
+LifeData life_tasks(const Config& config) {
   LifeData data;
   data.site = life_climatology(config);
   for (const LifeTaskConfig& t : config.life.tasks) {
     data.conditions.push_back({t.chlorinated, t.sensor_fault});
     data.names.push_back(t.name);
   }
+  return data;
+}
+
+LifeData prepare_life(const Config& config) {
+  LifeData data = life_tasks(config);
   // The bound's table over the water the forcing can bring (weather, storms: up to 4 K below the
   // coldest month, 3 K above the warmest) and the fouling of half a year untreated.
   const auto [warm_min, warm_max] = std::minmax_element(data.site.warm.begin(), data.site.warm.end());

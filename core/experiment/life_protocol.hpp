@@ -80,6 +80,9 @@ struct LifeData {
   std::vector<std::string> names;          // by task index
   std::shared_ptr<const OptimalNetTable> optimum;
 };
+// The site and the tasks' conditions and names, without the bound's table (an environment's needs).
+LifeData life_tasks(const Config& config);
+// life_tasks and the bound's table.
 LifeData prepare_life(const Config& config);
 
 // "ppo_ewc λ=30 seed 42", "rls_model seed 42": RunSpec::label for a learner, the name for a controller.
