@@ -39,9 +39,11 @@ TEST_CASE("checkpoint write → read → evaluate is identical", "[experiment][c
   CHECK(back.trained_through == "T3");
   CHECK(back.network.hidden == original.network.hidden);
   CHECK(back.parameters == original.parameters);
-  CHECK(back.adam_m == original.adam_m);
-  CHECK(back.adam_v == original.adam_v);
-  CHECK(back.adam_step == original.adam_step);
+  CHECK(back.learner == LearnerKind::ppo);
+  CHECK(state_vector(back.learner_state, "adam_m") == state_vector(original.learner_state, "adam_m"));
+  CHECK(state_vector(back.learner_state, "adam_v") == state_vector(original.learner_state, "adam_v"));
+  CHECK(state_integer(back.learner_state, "adam_step") == state_integer(original.learner_state, "adam_step"));
+  CHECK(state_integer(back.learner_state, "adam_step") > 0);
   // separate: a Fisher and an anchor per task, then where the task sample's stream stands
   // (between tasks it keeps no columns).
   REQUIRE(back.method_state.size() == 2 * 3 + 1);
@@ -51,7 +53,8 @@ TEST_CASE("checkpoint write → read → evaluate is identical", "[experiment][c
   }
   CHECK(back.regime_names == std::vector<std::string>{"T1", "T2", "T3", "T4"});
   CHECK(back.standardization[1].mean == data.regimes[1].standardization.mean);
-  CHECK(back.rng_action == original.rng_action);
+  CHECK(state_generator(back.learner_state, "action") == state_generator(original.learner_state, "action"));
+  CHECK(state_generator(back.learner_state, "fisher") == state_generator(original.learner_state, "fisher"));
   CHECK(back.config_yaml == yaml);
   CHECK(load_config_text(back.config_yaml, "stored").ppo.n_steps == config.ppo.n_steps);
   CHECK(evaluate_checkpoint(back, config, data, "test") == rewards[2]);

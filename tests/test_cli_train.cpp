@@ -144,7 +144,7 @@ TEST_CASE("train and eval reject bad flags with status 2 and one line", "[cli][t
       {"train " + kSmoke + " --seeds abc", "--seeds abc: expected a range"},
       {"train " + kSmoke + " --methods foo", "--methods: unknown method 'foo'"},
       {"train " + kSmoke + " --set ppo.n_steps=1", "ppo.n_steps: must be at least 2"},
-      {"train " + kSmoke + " --set experiment.methods=[sac]", "experiment.methods: unknown method 'sac'"},
+      {"train " + kSmoke + " --set experiment.methods=[ddpg]", "experiment.methods: unknown method 'ddpg'"},
       {"train " + kSmoke + " --set ppo.learning_rate=fast", "expected a number, got 'fast'"},
       {"eval --checkpoints " + dir.file("none"), "not a directory"},
       {"eval --checkpoints " + dir.path().string(), "holds no after_<task>.nc checkpoint"},

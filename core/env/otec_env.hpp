@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/env/env_config.hpp"
+#include "core/env/environment.hpp"
 #include "core/env/plant.hpp"
 #include "core/env/power_model.hpp"
 #include "core/sst/regime.hpp"
@@ -14,21 +15,6 @@
 namespace otec {
 
 enum class Split { train, eval };
-
-struct StepInfo {
-  double power = 0.0;      // the plant's first quantity: Eq. 4's P, or a physical plant's net kW
-  ControlVector controls;  // the plant's controls in [0, 1], named by its actions
-  double dt_hat = 0.0;
-  PlantValues plant{};  // the plant's quantities, named by its quantities
-};
-
-struct StepResult {
-  const float* observation = nullptr;  // observation_size floats; the last sample's after truncation
-  double reward = 0.0;
-  bool terminated = false;  // never: the plant has no terminal state
-  bool truncated = false;   // end of the split's sequence
-  StepInfo info;
-};
 
 // One split of a regime in the form the agent sees: standardized observations as a
 // (features × samples) matrix, ΔT̂ per sample, and the warm (the window's mean SST) and cold
@@ -46,11 +32,11 @@ struct RegimeSplit {
 // `cold_feature`: a fifth observation row, the window's standardized T_c (features.cold_water).
 RegimeSplit make_split(const Regime& regime, Split split, bool cold_feature = false);
 
-class OtecEnv {
+class OtecEnv final : public Environment {
  public:
   OtecEnv(const RegimeSplit& split, const EnvConfig& config);
-  const float* reset();
-  StepResult step(const float* action);
+  const float* reset() override;
+  StepResult step(const float* action) override;
   // Puts the episode at sample `position` (a resumed multitask run continues each regime there).
   const float* seek(Eigen::Index position);
   Eigen::Index length() const { return split_.length(); }

@@ -28,7 +28,7 @@ struct ServedSample {
   double reward = 0.0;
 };
 
-class RegimeStream {
+class RegimeStream final : public Environment {
  public:
   // `splits`: every regime's train split, by regime index; they must outlive the stream.
   RegimeStream(const std::vector<RegimeSplit>& splits, const EnvConfig& config, StreamPlan plan, Rng mixing);
@@ -38,8 +38,8 @@ class RegimeStream {
   bool begin_task(std::size_t task);
 
   // The env interface PPO's rollouts use (see OtecEnv).
-  const float* reset();
-  StepResult step(const float* action);
+  const float* reset() override;
+  StepResult step(const float* action) override;
   const float* observation() const;  // of the sample the next step scores
 
   // The probability that env step `step` of the run (0-based) serves the next task's regime.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <stdexcept>
 #include <tuple>
 
 #include "core/cl/ewc.hpp"
@@ -9,6 +10,8 @@
 #include "core/common/errors.hpp"
 #include "core/common/format.hpp"
 #include "core/experiment/checkpoint_file.hpp"
+#include "core/rl/actor_critic.hpp"
+#include "core/rl/sac_network.hpp"
 
 namespace otec {
 namespace {
@@ -53,22 +56,17 @@ Checkpoint make_checkpoint(const TaskSnapshot& t, const ExperimentData& data, co
   c.seed = t.spec.seed;
   c.task_index = static_cast<int>(t.task);
   c.trained_through = t.regime;
-  const auto& net = t.agent.network();
-  c.observation_size = static_cast<int>(net.actor().shape().inputs());
-  c.action_size = net.action_size();
+  c.learner = t.agent.kind();
+  c.observation_size = t.agent.observation_size();
+  c.action_size = t.agent.action_size();
   c.network = t.agent.network_config();
   c.parameters = t.agent.parameters();
-  c.adam_m = t.agent.optimizer().first_moment();
-  c.adam_v = t.agent.optimizer().second_moment();
-  c.adam_step = t.agent.optimizer().step_count();
+  c.learner_state = t.agent.state();
   if (t.regularizer != nullptr) c.method_state = t.regularizer->state();
   for (const auto& regime : data.regimes) {
     c.regime_names.push_back(regime.config.name);
     c.standardization.push_back(regime.standardization);
   }
-  c.rng_action = t.agent.action_rng().state();
-  c.rng_minibatch = t.agent.minibatch_rng().state();
-  c.rng_fisher = t.agent.fisher_rng().state();
   c.config_yaml = config_yaml;
   for (std::size_t j = 0; j <= t.task; ++j) c.task_order.push_back(data.regimes[t.history.tasks[j]].config.name);
   c.rewards = t.history.rewards;
@@ -93,6 +91,7 @@ using Reader = CheckpointFileReader;
 void write_identity(Writer& nc, const Checkpoint& c) {
   nc.integer("format_version", c.format_version);
   nc.text("method", c.method);
+  nc.text("learner", learner_name(c.learner));
   nc.real("lambda", c.lambda);
   nc.integer("seed", c.seed);
   nc.integer("task_index", c.task_index);
@@ -110,6 +109,11 @@ void read_identity(const Reader& in, Checkpoint& c, const std::filesystem::path&
                      ")");
   }
   c.method = in.text("method");
+  // Absent in the checkpoints written before SAC: they are PPO's.
+  std::string learner = in.optional_text("learner");
+  if (learner.empty()) learner = "ppo";
+  if (learner != "ppo" && learner != "sac") in.fail("learner '" + learner + "'");
+  c.learner = learner == "sac" ? LearnerKind::sac : LearnerKind::ppo;
   c.lambda = in.real("lambda");
   c.seed = static_cast<int>(in.integer("seed"));
   c.task_index = static_cast<int>(in.integer("task_index"));
@@ -118,25 +122,54 @@ void read_identity(const Reader& in, Checkpoint& c, const std::filesystem::path&
   c.config_yaml = in.text("config_yaml");
 }
 
+// The layer shapes and offsets of a learner's flat parameters, as attributes for readers.
+struct ParameterLayout {
+  std::string description;                                 // the long name of `parameters`
+  std::vector<std::pair<std::string, std::string>> texts;  // e.g. actor_layers
+  std::vector<std::pair<std::string, Eigen::Index>> offsets;
+  Eigen::Index count = 0, log_std_offset = -1;  // log σ's place (PPO's state-independent σ), or −1
+};
+
+ParameterLayout parameter_layout(const Checkpoint& c) {
+  ParameterLayout layout;
+  if (c.learner == LearnerKind::sac) {
+    const SacNetwork<float> net(c.observation_size, c.network, c.action_size);
+    layout.description = "flat parameters [actor (mean, log_std) | critic_1 | critic_2]";
+    layout.texts = {{"actor_layers", layer_shapes(net.actor().shape())},
+                    {"critic_layers", layer_shapes(net.critic().shape())}};
+    layout.offsets = {{"critic_1_offset", net.critic_offset(0)}, {"critic_2_offset", net.critic_offset(1)}};
+    layout.count = net.parameter_count();
+    return layout;
+  }
+  const ActorCritic<float> net(c.observation_size, c.network, c.action_size);
+  layout.description = "flat parameters [actor | log_std | critic]";
+  layout.texts = {{"actor_layers", layer_shapes(net.actor().shape())},
+                  {"critic_layers", layer_shapes(net.critic().shape())}};
+  layout.offsets = {{"log_std_offset", net.log_std_offset()}, {"critic_offset", net.critic_offset()}};
+  layout.count = net.parameter_count();
+  layout.log_std_offset = net.log_std_offset();
+  return layout;
+}
+
 // The agent: its network's shape and its flat parameters, log σ beside them for readers.
 void write_agent(Writer& nc, const Checkpoint& c) {
-  const ActorCritic<float> net(c.observation_size, c.network, c.action_size);
+  const ParameterLayout layout = parameter_layout(c);
   const int params = nc.dim("parameter", static_cast<std::size_t>(c.parameters.size()));
-  const int v_params = nc.var("parameters", NC_FLOAT, {params}, "flat parameters [actor | log_std | critic]");
+  const int v_params = nc.var("parameters", NC_FLOAT, {params}, layout.description);
   nc.put(v_params, c.parameters.data());
-  const int v_log_std = nc.var("log_std", NC_FLOAT, {nc.dim("action", static_cast<std::size_t>(c.action_size))},
-                               "log standard deviation of the Gaussian policy");
-  nc.put(v_log_std, c.parameters.data() + net.log_std_offset());
+  if (layout.log_std_offset >= 0) {
+    const int v_log_std = nc.var("log_std", NC_FLOAT, {nc.dim("action", static_cast<std::size_t>(c.action_size))},
+                                 "log standard deviation of the Gaussian policy");
+    nc.put(v_log_std, c.parameters.data() + layout.log_std_offset);
+  }
   nc.integer("observation_size", c.observation_size);
   nc.integer("action_size", c.action_size);
   nc.integers("hidden", c.network.hidden);
   nc.text("activation", c.network.activation);
   nc.real("log_std_init", c.network.log_std_init);
   if (c.network.squashed()) nc.text("distribution", c.network.distribution);
-  nc.text("actor_layers", layer_shapes(net.actor().shape()));
-  nc.text("critic_layers", layer_shapes(net.critic().shape()));
-  nc.integer("log_std_offset", net.log_std_offset());
-  nc.integer("critic_offset", net.critic_offset());
+  for (const auto& [name, value] : layout.texts) nc.text(name, value);
+  for (const auto& [name, value] : layout.offsets) nc.integer(name, value);
 }
 
 void read_agent(const Reader& in, Checkpoint& c) {
@@ -158,41 +191,36 @@ void read_agent(const Reader& in, Checkpoint& c) {
     if (w <= 0) in.fail("hidden widths");
   }
   if (c.network.activation != "relu" && c.network.activation != "tanh") in.fail("activation");
-  const ActorCritic<float> net(c.observation_size, c.network, c.action_size);
-  if (in.text("actor_layers") != layer_shapes(net.actor().shape()) ||
-      in.text("critic_layers") != layer_shapes(net.critic().shape())) {
-    in.fail("layer shapes disagree with hidden");
+  const ParameterLayout layout = parameter_layout(c);
+  for (const auto& [name, value] : layout.texts) {
+    if (in.text(name) != value) in.fail("layer shapes disagree with hidden");
   }
-  c.parameters = in.floats("parameters", net.parameter_count());
+  c.parameters = in.floats("parameters", layout.count);
 }
 
-// Adam's moments and step count.
-void write_optimizer(Writer& nc, const Checkpoint& c) {
-  const int params = nc.dim("parameter", static_cast<std::size_t>(c.parameters.size()));
-  const int v_m = nc.var("adam_m", NC_FLOAT, {params}, "Adam first moment");
-  nc.put(v_m, c.adam_m.data());
-  const int v_v = nc.var("adam_v", NC_FLOAT, {params}, "Adam second moment");
-  nc.put(v_v, c.adam_v.data());
-  nc.integer("adam_step", c.adam_step);
+// The learner's state: each vector a variable (on the parameter axis when it has that length),
+// each integer an attribute, each random stream an attribute rng_<name>.
+void write_learner_state(Writer& nc, const Checkpoint& c) {
+  const auto params = static_cast<Eigen::Index>(c.parameters.size());
+  for (const auto& [name, values] : c.learner_state.vectors) {
+    const int dim = values.size() == params ? nc.dim("parameter", static_cast<std::size_t>(params))
+                                            : nc.dim(name + "_length", static_cast<std::size_t>(values.size()));
+    const int v = nc.var(name, NC_FLOAT, {dim}, std::string(learner_name(c.learner)) + " learner state: " + name);
+    if (values.size() > 0) nc.put(v, values.data());
+  }
+  for (const auto& [name, value] : c.learner_state.integers) nc.integer(name, value);
+  for (const auto& [name, state] : c.learner_state.generators) nc.text("rng_" + name, state);
 }
 
-void read_optimizer(const Reader& in, Checkpoint& c) {
-  c.adam_m = in.floats("adam_m", c.parameters.size());
-  c.adam_v = in.floats("adam_v", c.parameters.size());
-  c.adam_step = in.integer("adam_step");
-}
-
-// The agent's three random streams (action noise, minibatch order, the Fisher's actions).
-void write_rng_streams(Writer& nc, const Checkpoint& c) {
-  nc.text("rng_action", c.rng_action);
-  nc.text("rng_minibatch", c.rng_minibatch);
-  nc.text("rng_fisher", c.rng_fisher);
-}
-
-void read_rng_streams(const Reader& in, Checkpoint& c) {
-  c.rng_action = in.text("rng_action");
-  c.rng_minibatch = in.text("rng_minibatch");
-  c.rng_fisher = in.text("rng_fisher");
+void read_learner_state(const Reader& in, Checkpoint& c) {
+  const LearnerStateNames names = learner_state_names(c.learner);
+  for (const std::string& name : names.vectors) {
+    const std::vector<double> values = in.doubles(name);
+    c.learner_state.vectors.emplace_back(name, to_floats(values.data(), values.size()));
+  }
+  for (const std::string& name : names.integers) c.learner_state.integers.emplace_back(name, in.integer(name));
+  for (const std::string& name : names.generators)
+    c.learner_state.generators.emplace_back(name, in.text("rng_" + name));
 }
 
 // The regularizer's state() vectors: EWC's pairs (ewc_fisher, ewc_anchor) as the rows of the two
@@ -329,14 +357,13 @@ void write_history(Writer& nc, const Checkpoint& c) {
     for (const UpdateRecord& r : c.updates) {
       task.push_back(static_cast<int>(r.task));
       step.push_back(r.step);
-      const auto values = update_quantities(r, static_cast<std::size_t>(c.action_size));
-      stats.insert(stats.end(), values.begin(), values.end());
+      stats.insert(stats.end(), r.values.begin(), r.values.end());
     }
-    nc.put(nc.var("update_task", NC_INT, {updates}, "PPO update: task index in training order"), task.data());
-    nc.put(nc.var("update_step", NC_INT64, {updates}, "PPO update: env steps of the run"), step.data());
-    const auto names = update_quantity_names(static_cast<std::size_t>(c.action_size));
+    nc.put(nc.var("update_task", NC_INT, {updates}, "update: task index in training order"), task.data());
+    nc.put(nc.var("update_step", NC_INT64, {updates}, "update: env steps of the run"), step.data());
+    const auto names = update_quantity_names(c.learner, static_cast<std::size_t>(c.action_size));
     const int v_stats = nc.var("update_stats", NC_DOUBLE, {updates, nc.dim("update_quantity", names.size())},
-                               "PPO update diagnostics, the columns of train_stats.csv after step");
+                               "the learner's update diagnostics, the columns of train_stats.csv after step");
     nc.text(v_stats, "quantities", join(names, ","));
     nc.put(v_stats, stats.data());
   }
@@ -397,12 +424,13 @@ void read_update_stats(const Reader& in, Checkpoint& c) {
   const std::vector<double> task = in.doubles("update_task"), step = in.doubles("update_step");
   const std::vector<double> stats = in.doubles("update_stats");
   const auto actions = static_cast<std::size_t>(c.action_size);
-  const std::size_t quantities = update_quantity_names(actions).size();
+  const std::size_t quantities = update_quantity_names(c.learner, actions).size();
   if (task.size() != step.size() || stats.size() != task.size() * quantities) in.fail("update diagnostics sizes");
   for (std::size_t u = 0; u < task.size(); ++u) {
     if (!(task[u] >= 0 && task[u] < static_cast<double>(c.task_order.size()))) in.fail("update task index");
-    c.updates.push_back(update_record(static_cast<std::size_t>(task[u]), static_cast<long>(step[u]),
-                                      stats.data() + u * quantities, actions));
+    const auto first = stats.begin() + static_cast<std::ptrdiff_t>(u * quantities);
+    c.updates.push_back({static_cast<std::size_t>(task[u]), static_cast<long>(step[u]),
+                         std::vector<double>(first, first + static_cast<std::ptrdiff_t>(quantities))});
   }
 }
 
@@ -432,8 +460,7 @@ std::string netcdf_bytes(const std::string& path, const Checkpoint& c) {
   Writer nc(path);
   write_identity(nc, c);
   write_agent(nc, c);
-  write_optimizer(nc, c);
-  write_rng_streams(nc, c);
+  write_learner_state(nc, c);
   write_method_state(nc, c);
   write_standardization(nc, c);
   write_history(nc, c);
@@ -471,8 +498,7 @@ Checkpoint read_checkpoint(const std::filesystem::path& path) {
   Checkpoint c;
   read_identity(in, c, path);
   read_agent(in, c);
-  read_optimizer(in, c);
-  read_rng_streams(in, c);
+  read_learner_state(in, c);
   read_method_state(in, c);
   read_standardization(in, c);
   read_history(in, c);
@@ -506,17 +532,15 @@ ResumePoint resume_point(const Checkpoint& c, const RunSpec& spec, const std::ve
   point.history.run_steps = c.run_steps;
   point.history.last_eval = c.last_eval;
   point.protocol_state = c.protocol_state;
-  point.restore = [c, origin](PpoAgent& agent, Regularizer* regularizer) {
-    if (agent.parameters().size() != c.parameters.size()) {
+  point.restore = [c, origin](Learner& agent, Regularizer* regularizer) {
+    if (agent.kind() != c.learner || agent.parameters().size() != c.parameters.size()) {
       throw InputError(origin + ": checkpoint network does not match the config's");
     }
     agent.parameters() = c.parameters;
-    agent.optimizer().first_moment() = c.adam_m;
-    agent.optimizer().second_moment() = c.adam_v;
-    agent.optimizer().step_count() = c.adam_step;
-    if (!agent.action_rng().set_state(c.rng_action) || !agent.minibatch_rng().set_state(c.rng_minibatch) ||
-        !agent.fisher_rng().set_state(c.rng_fisher)) {
-      throw InputError(origin + ": damaged random-generator state");
+    try {
+      agent.restore(c.learner_state);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(origin + ": " + e.what());
     }
     if (regularizer != nullptr) regularizer->restore(c.method_state);
   };

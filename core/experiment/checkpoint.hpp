@@ -1,10 +1,10 @@
 #pragma once
 // Checkpoints: one NetCDF-4 file per run and task (docs/commands.md), readable by ncdump and
-// xarray: the flat parameter vector with the layer shapes as attributes, log σ, Adam's
-// moments and step, EWC's Fishers and anchors, the other methods' state vectors (cl_<name>:
-// importance, anchor, SI's path integral and start), per-regime standardization, the random
-// generators' states, the run's results so far (R rows, learning curve: for --resume), the
-// resolved config as text and a format version.
+// xarray: the flat parameter vector with the layer shapes as attributes, log σ (PPO), the
+// learner's state (Adam's moments and step; SAC's targets and replay buffer), EWC's Fishers and anchors, the other
+// methods' state vectors (cl_<name>: importance, anchor, SI's path integral and start), per-regime standardization, the
+// random generators' states, the run's results so far (R rows, learning curve: for --resume), the resolved config as
+// text and a format version.
 #include <Eigen/Dense>
 #include <cstdint>
 #include <filesystem>
@@ -28,16 +28,17 @@ struct Checkpoint {
   std::size_t cycle = 0;        // under `cyclic`: the cycle of task_index (attribute `cycle`; names the file)
   int observation_size = 0;
   int action_size = 0;
+  LearnerKind learner = LearnerKind::ppo;  // the base algorithm (attribute `learner`)
   NetworkConfig network;
   Eigen::VectorXf parameters;
-  Eigen::VectorXf adam_m, adam_v;
-  std::int64_t adam_step = 0;
+  // The learner's state() (PPO: Adam's moments and step, three random streams; SAC: the targets,
+  // log α, three Adams, the replay buffer, the task's step count, three streams).
+  LearnerState learner_state;
   // The regularizer's state(): EWC's (fisher, anchor) pairs, the other methods' importance,
   // anchor, SI's ω, memories...
   std::vector<NamedVector> method_state;
   std::vector<std::string> regime_names;
   std::vector<Standardization> standardization;
-  std::string rng_action, rng_minibatch, rng_fisher;
   std::string config_yaml;
   // The run so far: training order (regime names), R rows of tasks 0..task_index, the
   // learning curve (task index, run step, reward per regime) and the step counters.

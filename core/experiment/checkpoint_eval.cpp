@@ -64,8 +64,13 @@ std::vector<double> evaluate_checkpoint(const Checkpoint& checkpoint, const Conf
     throw InputError(origin + ": checkpoint acts on " + std::to_string(checkpoint.action_size) +
                      " controls, the config's env.plant " + config.env.plant + " has " + std::to_string(controls));
   }
-  PpoAgent agent(checkpoint.observation_size, checkpoint.action_size, checkpoint.network, config.ppo,
-                 static_cast<std::uint64_t>(checkpoint.seed));
+  const std::unique_ptr<Learner> owner =
+      make_learner(checkpoint.learner, checkpoint.observation_size, checkpoint.action_size, config, checkpoint.seed);
+  Learner& agent = *owner;
+  if (agent.parameters().size() != checkpoint.parameters.size()) {
+    throw InputError(origin + ": checkpoint parameters do not fit the config's " + learner_name(checkpoint.learner) +
+                     " network");
+  }
   agent.parameters() = checkpoint.parameters;
   // A task-aware method (PackNet) evaluates each regime with its task's parameters, from its state.
   std::unique_ptr<Regularizer> method =
@@ -74,7 +79,7 @@ std::vector<double> evaluate_checkpoint(const Checkpoint& checkpoint, const Conf
   if (method != nullptr && method->task_aware()) {
     method->restore(checkpoint.method_state);
     for (const std::string& name : checkpoint.task_order) tasks.push_back(data.index_of(name));
-    method->resume({agent.network(), agent.parameters(), tasks.size(), tasks.size()});
+    method->resume({method_learner(agent).network(), agent.parameters(), tasks.size(), tasks.size()});
   } else {
     method.reset();
   }

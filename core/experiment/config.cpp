@@ -26,6 +26,7 @@ void describe(ConfigVisitor& v, Config& c) {
   describe_plant_sections(v, c.env);
   v.section("network", "actor and critic MLPs", [&c](ConfigVisitor& s) { describe(s, c.network); });
   v.section("ppo", "PPO hyperparameters", [&c](ConfigVisitor& s) { describe(s, c.ppo); });
+  v.section("sac", "SAC hyperparameters (the sac learner's methods)", [&c](ConfigVisitor& s) { describe(s, c.sac); });
   v.section("ewc", "Elastic Weight Consolidation", [&c](ConfigVisitor& s) { describe(s, c.ewc); });
   v.section("online_ewc", "online EWC (ppo_online_ewc)", [&c](ConfigVisitor& s) { describe(s, c.online_ewc); });
   v.section("l2", "L2 toward the latest task's parameters (ppo_l2)", [&c](ConfigVisitor& s) { describe(s, c.l2); });
@@ -113,6 +114,19 @@ void validate_learning(const Config& c, const ConfigCheck& check) {
   check.require(p.ent_coef >= 0, "ppo.ent_coef", "must not be negative");
   check.require(p.max_grad_norm > 0, "ppo.max_grad_norm", "must be positive");
   check.require(p.adam_eps > 0, "ppo.adam_eps", "must be positive");
+  const SacConfig& q = c.sac;
+  check.require(q.learning_rate > 0, "sac.learning_rate", "must be positive");
+  check.require(q.batch_size > 0, "sac.batch_size", "must be positive");
+  check.require(q.buffer_size > 0, "sac.buffer_size", "must be positive");
+  check.require(q.gamma >= 0 && q.gamma <= 1, "sac.gamma", "must lie in [0, 1]");
+  check.require(q.polyak >= 0 && q.polyak <= 1, "sac.polyak", "must lie in [0, 1]");
+  check.require(q.start_steps >= 0, "sac.start_steps", "must not be negative");
+  check.require(q.update_after >= 1, "sac.update_after", "must be at least 1 (a gradient step needs a transition)");
+  check.require(q.update_every > 0, "sac.update_every", "must be positive");
+  check.require(std::isfinite(q.initial_log_alpha), "sac.initial_log_alpha", "must be finite");
+  check.require(std::isfinite(q.target_entropy), "sac.target_entropy", "must be finite");
+  check.require(q.adam_eps > 0, "sac.adam_eps", "must be positive");
+  check.require(q.max_grad_norm >= 0, "sac.max_grad_norm", "must not be negative (0: no clip)");
   const ExperimentConfig& e = c.experiment;
   check.require(e.timesteps_per_task > 0, "experiment.timesteps_per_task", "must be positive");
   check.require(!e.seeds.empty(), "experiment.seeds", "must list at least one seed");

@@ -15,6 +15,7 @@
 #include "core/experiment/experiment_config.hpp"
 #include "core/life/life_config.hpp"
 #include "core/rl/ppo_config.hpp"
+#include "core/rl/sac_config.hpp"
 #include "core/sst/regime.hpp"
 
 namespace otec {
@@ -25,6 +26,7 @@ struct Config {
   EnvConfig env;
   NetworkConfig network;
   PpoConfig ppo;
+  SacConfig sac;  // the SAC learner's (methods sac, ...)
   EwcConfig ewc;
   OnlineEwcConfig online_ewc;
   L2Config l2;

@@ -471,7 +471,7 @@ class LearnerRun {
   LifeRun run_;
   std::unique_ptr<PpoAgent> agent_;
   std::vector<TaskEnv> all_tasks_;
-  std::vector<PpoAgent::EnvCursor> cursors_;
+  std::vector<EnvCursor> cursors_;
   std::optional<ConsolidationSchedule> schedule_;
   std::size_t j_ = 0;
   long task_steps_ = 0, last_curve_ = 0;

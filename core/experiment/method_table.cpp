@@ -179,6 +179,16 @@ std::vector<MethodInfo> other_methods() {
   };
 }
 
+// The methods on Soft Actor-Critic, the off-policy base learner (docs/sac.md).
+std::vector<MethodInfo> sac_methods() {
+  return {
+      {.name = "sac",
+       .display = "SAC",
+       .section = "sac",
+       .meaning = "fine-tuning on SAC: Soft Actor-Critic carried from task to task, its replay buffer by sac.replay",
+       .learner = LearnerKind::sac}};
+}
+
 // The references, bounds for the learners, and the classical controllers of a physical plant.
 std::vector<MethodInfo> reference_and_controller_methods() {
   return {
@@ -226,7 +236,7 @@ std::vector<MethodInfo> method_table() {
                                       .display = "PPO",
                                       .meaning = "fine-tuning: PPO carried from task to task, nothing added",
                                       .role = MethodRole::baseline}};
-  for (auto group : {penalty_methods(), other_methods(), reference_and_controller_methods()}) {
+  for (auto group : {penalty_methods(), other_methods(), sac_methods(), reference_and_controller_methods()}) {
     methods.insert(methods.end(), std::make_move_iterator(group.begin()), std::make_move_iterator(group.end()));
   }
   return methods;

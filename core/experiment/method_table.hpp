@@ -18,7 +18,7 @@ class ConfigCheck;
 class Regularizer;
 
 enum class MethodKind {
-  learner,     // PPO with or without a continual-learning method, trained task after task
+  learner,     // PPO or SAC with or without a continual-learning method, trained task after task
   reference,   // single_task, multitask: bounds for the learners, with no forgetting of their own
   controller,  // a classical controller of a physical plant: no agent, nothing learned
 };
@@ -38,6 +38,8 @@ struct MethodInfo {
   std::string section{};  // the config section of its strength and parameters ("" for none)
   std::string meaning{};  // one line, for --help and docs/methods.md
   MethodKind kind = MethodKind::learner;
+  // The base algorithm its agent runs (a learner's or a reference's).
+  LearnerKind learner = LearnerKind::ppo;
   // λ when experiment.lambda is empty; nullptr: no strength (the method runs once, at λ = 0).
   double (*strength)(const Config&) = nullptr;
   // Its regularizer at the run's λ; nullptr: PPO alone.

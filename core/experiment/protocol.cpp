@@ -15,6 +15,8 @@
 #include "core/common/format.hpp"
 #include "core/experiment/method_table.hpp"
 #include "core/experiment/task_strategy.hpp"
+#include "core/rl/ppo_agent.hpp"
+#include "core/rl/sac_agent.hpp"
 
 namespace otec {
 
@@ -120,7 +122,7 @@ const char* run_status_name(RunStatus status) {
 
 namespace {
 
-Eigen::MatrixXf regime_actions(const PpoAgent& agent, const ExperimentData& data, std::size_t regime,
+Eigen::MatrixXf regime_actions(const Learner& agent, const ExperimentData& data, std::size_t regime,
                                const TaskMasks& masks) {
   const Eigen::MatrixXf& observations = data.eval[regime].observations;
   if (masks.method == nullptr || !masks.method->task_aware() || masks.tasks == nullptr) {
@@ -136,7 +138,7 @@ Eigen::MatrixXf regime_actions(const PpoAgent& agent, const ExperimentData& data
 
 }  // namespace
 
-std::vector<double> evaluate_all(const PpoAgent& agent, const ExperimentData& data, const EnvConfig& env,
+std::vector<double> evaluate_all(const Learner& agent, const ExperimentData& data, const EnvConfig& env,
                                  const TaskMasks& masks) {
   std::vector<double> rewards;
   rewards.reserve(data.eval.size());
@@ -150,7 +152,7 @@ std::vector<double> evaluate_all(const PpoAgent& agent, const ExperimentData& da
   return rewards;
 }
 
-std::vector<PlantMeans> evaluate_plant_all(const PpoAgent& agent, const ExperimentData& data, const EnvConfig& env,
+std::vector<PlantMeans> evaluate_plant_all(const Learner& agent, const ExperimentData& data, const EnvConfig& env,
                                            const TaskMasks& masks) {
   std::vector<PlantMeans> out;
   out.reserve(data.eval.size());
@@ -160,50 +162,21 @@ std::vector<PlantMeans> evaluate_plant_all(const PpoAgent& agent, const Experime
   return out;
 }
 
-namespace {
-constexpr const char* kUpdateScalarNames[] = {"policy_loss",   "value_loss",         "entropy",   "approx_kl",
-                                              "clip_fraction", "explained_variance", "grad_norm", "penalty"};
-constexpr std::size_t kUpdateScalars = std::size(kUpdateScalarNames);
-}  // namespace
-
-std::vector<std::string> update_quantity_names(std::size_t actions) {
-  std::vector<std::string> names(std::begin(kUpdateScalarNames), std::end(kUpdateScalarNames));
-  names.reserve(kUpdateScalars + actions);
-  for (std::size_t d = 0; d < actions; ++d) names.push_back("log_std_" + std::to_string(d));
-  return names;
-}
-
-std::vector<double> update_quantities(const UpdateRecord& r, std::size_t actions) {
-  const UpdateStats& s = r.stats;
-  std::vector<double> values = {s.policy_loss,   s.value_loss,         s.entropy,        s.approx_kl,
-                                s.clip_fraction, s.explained_variance, s.grad_norm_mean, r.penalty};
-  values.reserve(kUpdateScalars + actions);
-  for (std::size_t d = 0; d < actions; ++d) values.push_back(s.log_std[d]);
-  return values;
-}
-
-UpdateRecord update_record(std::size_t task, long step, const double* v, std::size_t actions) {
-  UpdateRecord r{task, step, {}, v[7]};
-  r.stats.policy_loss = v[0];
-  r.stats.value_loss = v[1];
-  r.stats.entropy = v[2];
-  r.stats.approx_kl = v[3];
-  r.stats.clip_fraction = v[4];
-  r.stats.explained_variance = v[5];
-  r.stats.grad_norm_mean = v[6];
-  for (std::size_t d = 0; d < actions; ++d) r.stats.log_std[d] = v[kUpdateScalars + d];
-  return r;
-}
-
 double normalized_score(double reward, double oracle, double random) {
   const double span = oracle - random;
   return span != 0.0 ? (reward - random) / span : 0.0;
 }
 
+PpoAgent& method_learner(Learner& learner) {
+  auto* ppo = dynamic_cast<PpoAgent*>(&learner);
+  if (ppo == nullptr) throw InputError(std::string("a continual-learning method on ") + learner_name(learner.kind()));
+  return *ppo;
+}
+
 namespace {
 
 // What a checkpoint keeps of a run's stream beyond the agent and the regularizer, one line each.
-std::string protocol_state(const RegimeStream& stream, const ConsolidationSchedule* schedule, const PpoAgent& agent,
+std::string protocol_state(const RegimeStream& stream, const ConsolidationSchedule* schedule, const Learner& agent,
                            const StreamTotals& online) {
   char totals[160];
   std::snprintf(totals, sizeof totals, "%ld %a %a %a", online.steps, online.reward, online.oracle, online.random);
@@ -212,7 +185,7 @@ std::string protocol_state(const RegimeStream& stream, const ConsolidationSchedu
 }
 
 void restore_protocol_state(const std::string& text, RegimeStream& stream, ConsolidationSchedule* schedule,
-                            PpoAgent& agent, StreamTotals& online) {
+                            Learner& agent, StreamTotals& online) {
   std::istringstream in(text);
   std::string line;
   bool episode_start = true;
@@ -237,7 +210,7 @@ void restore_protocol_state(const std::string& text, RegimeStream& stream, Conso
 // A resumed run's results so far, with the agent, the regularizer, the stream and the schedule
 // put back as they were after its last completed task.
 RunResult resume_run(const ResumePoint& resume, const RunSpec& spec, std::size_t task_count, RegimeStream& stream,
-                     ConsolidationSchedule* schedule, PpoAgent& agent, Regularizer* regularizer) {
+                     ConsolidationSchedule* schedule, Learner& agent, Regularizer* regularizer) {
   RunResult result = resume.history;
   resume.restore(agent, regularizer);
   if (!resume.protocol_state.empty()) {
@@ -250,7 +223,7 @@ RunResult resume_run(const ResumePoint& resume, const RunSpec& spec, std::size_t
   if (schedule != nullptr) {
     result.consolidations = schedule->events();
     regularizer->set_strength(schedule->strength());
-    regularizer->resume({agent.network(), agent.parameters(), result.rewards.size(), task_count});
+    regularizer->resume({method_learner(agent).network(), agent.parameters(), result.rewards.size(), task_count});
   }
   return result;
 }
@@ -279,31 +252,36 @@ void take_served(RegimeStream& stream, const ExperimentData& data, long before, 
 
 // The rollout just trained on, for the methods that sample the whole task, then the parameters
 // for those that hold some fixed (PackNet's pruning happens at a rollout's end).
-void observe_rollout(Regularizer& regularizer, PpoAgent& agent) {
-  regularizer.observe_rollout(agent.buffer());
+void observe_rollout(Regularizer& regularizer, Learner& agent) {
+  regularizer.observe_rollout(method_learner(agent).buffer());
   regularizer.constrain(agent.parameters());
 }
 
-// A run's agent before any training: the config's observation, the plant's controls, the seed.
-std::unique_ptr<PpoAgent> new_agent(const Config& config, int seed) {
-  return std::make_unique<PpoAgent>(static_cast<int>(observation_size(config.pipeline.features)),
-                                    static_cast<int>(plant_of(config.env).action_count()), config.network, config.ppo,
-                                    static_cast<std::uint64_t>(seed));
-}
-
 }  // namespace
+
+std::unique_ptr<Learner> make_learner(LearnerKind kind, int observation_size, int action_size, const Config& config,
+                                      int seed) {
+  const auto s = static_cast<std::uint64_t>(seed);
+  if (kind == LearnerKind::sac)
+    return std::make_unique<SacAgent>(observation_size, action_size, config.network, config.sac, s);
+  return std::make_unique<PpoAgent>(observation_size, action_size, config.network, config.ppo, s);
+}
 
 RunResult run_protocol(const Config& config, const ExperimentData& data, const RunSpec& spec,
                        const std::vector<std::size_t>& tasks, Regularizer* regularizer, const RunObserver& observer,
                        const ResumePoint* resume) {
   RunResult result;
-  const auto fresh_agent = [&] { return new_agent(config, spec.seed); };
+  const LearnerKind learner = method_info(spec.method).learner;
+  const auto fresh_agent = [&] {
+    return make_learner(learner, static_cast<int>(observation_size(config.pipeline.features)),
+                        static_cast<int>(plant_of(config.env).action_count()), config, spec.seed);
+  };
   const ExperimentData::Protocol plan = protocol_of(config);
   RegimeStream stream(data.train, config.env, {tasks, plan.steps_per_task, plan.transition_steps},
                       Rng(static_cast<std::uint64_t>(spec.seed), kMixingStream));
   std::optional<ConsolidationSchedule> schedule;
   if (regularizer != nullptr) schedule.emplace(config.cl, spec.lambda, boundary_distances(config, data, tasks));
-  std::unique_ptr<PpoAgent> owner = fresh_agent();
+  std::unique_ptr<Learner> owner = fresh_agent();
   if (resume != nullptr)
     result = resume_run(*resume, spec, tasks.size(), stream, schedule ? &*schedule : nullptr, *owner, regularizer);
   result.spec = spec;
@@ -312,9 +290,10 @@ RunResult run_protocol(const Config& config, const ExperimentData& data, const R
   std::size_t j = result.rewards.size();
   long task_steps = 0;
   const std::unique_ptr<TaskStrategy> strategy = method_info(spec.method).strategy(config, data, tasks, j);
-  const auto consolidate = [&](PpoAgent& agent) {
+  const auto consolidate = [&](Learner& learner_agent) {
     // Algorithm 1, lines 16–17: the Fisher on the task's sample (the final rollout in the
     // paper's cl.task_sample), then θ* ← θ.
+    PpoAgent& agent = method_learner(learner_agent);
     regularizer->constrain(agent.parameters());
     regularizer->end_task(
         {agent.network(), agent.parameters(), agent.buffer().observations, agent.fisher_rng(), &agent.buffer()});
@@ -326,11 +305,11 @@ RunResult run_protocol(const Config& config, const ExperimentData& data, const R
       if (observer.stop_requested()) throw RunInterrupted();
       task_steps = 0;
       if (strategy->fresh_agent(j)) owner = fresh_agent();
-      PpoAgent& agent = *owner;
+      Learner& agent = *owner;
       const bool boundaries = config.cl.at_boundaries();
       const TaskMasks masks{regularizer, &tasks, j};
       if (regularizer != nullptr && (boundaries || result.run_steps == 0)) {
-        regularizer->start_task({agent.network(), agent.parameters(), j, tasks.size()});
+        regularizer->start_task({method_learner(agent).network(), agent.parameters(), j, tasks.size()});
       }
       const auto after_rollout = [&](long done) {
         const long before = result.run_steps;
@@ -340,7 +319,7 @@ RunResult run_protocol(const Config& config, const ExperimentData& data, const R
         if (regularizer != nullptr) observe_rollout(*regularizer, agent);
         if (config.experiment.train_stats) {
           const double penalty = regularizer != nullptr ? regularizer->penalty(agent.parameters()) : 0.0;
-          result.updates.push_back({j, result.run_steps, agent.last_update(), penalty});
+          result.updates.push_back({j, result.run_steps, agent.update_quantities(penalty)});
         }
         if (result.run_steps - result.last_eval >= interval) {
           result.curve.push_back({j, result.run_steps, evaluate_all(agent, data, config.env, masks)});
@@ -348,7 +327,7 @@ RunResult run_protocol(const Config& config, const ExperimentData& data, const R
         }
         if (schedule && regularizer != nullptr && !boundaries && schedule->due(result.run_steps)) {
           consolidate(agent);
-          regularizer->start_task({agent.network(), agent.parameters(), j, tasks.size()});
+          regularizer->start_task({method_learner(agent).network(), agent.parameters(), j, tasks.size()});
         }
         if (observer.stop_requested()) throw RunInterrupted();
       };
@@ -367,7 +346,7 @@ RunResult run_protocol(const Config& config, const ExperimentData& data, const R
     result.status = RunStatus::failed;
     result.error = spec.label() + ": task " + data.regimes[tasks[j]].config.name + " (" + std::to_string(j + 1) +
                    " of " + std::to_string(tasks.size()) + "), env steps " + std::to_string(task_steps + 1) + "-" +
-                   std::to_string(task_steps + config.ppo.n_steps) + " of the task: " + e.what();
+                   std::to_string(task_steps + owner->update_steps()) + " of the task: " + e.what();
   } catch (const RunInterrupted&) {
     result.status = RunStatus::interrupted;
   }

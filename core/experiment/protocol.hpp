@@ -7,12 +7,14 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "core/cl/consolidation_schedule.hpp"
 #include "core/env/otec_env.hpp"
 #include "core/experiment/config.hpp"
+#include "core/rl/learner.hpp"
 #include "core/rl/ppo_agent.hpp"
 #include "core/rl/regularizer.hpp"
 
@@ -63,21 +65,14 @@ struct CurvePoint {
   std::vector<double> rewards;
 };
 
-// One PPO update's diagnostics (train_stats.csv): during training of `task`, after `step` env
-// steps of the run, the update's means (UpdateStats) and the method's penalty after it.
+// One update's diagnostics (train_stats.csv): during training of `task`, after `step` env steps
+// of the run, the learner's quantities (update_quantity_names(learner, actions)), the method's
+// penalty among them.
 struct UpdateRecord {
   std::size_t task;
   long step;
-  UpdateStats stats;
-  double penalty;
+  std::vector<double> values;
 };
-// The numbers of a record, in train_stats.csv's order: policy_loss, value_loss, entropy,
-// approx_kl, clip_fraction, explained_variance, grad_norm, penalty, then log_std_0 … one per
-// control of the plant (`actions` of them).
-std::vector<std::string> update_quantity_names(std::size_t actions);
-std::vector<double> update_quantities(const UpdateRecord& record, std::size_t actions);
-// From update_quantity_names(actions).size() values.
-UpdateRecord update_record(std::size_t task, long step, const double* values, std::size_t actions);
 
 // The online reward over the whole training stream (docs/experiments.md): sums over every env step
 // served, beside the oracle's and random controls' rewards on the same samples.
@@ -98,7 +93,7 @@ struct RunResult {
   std::vector<std::vector<double>> rewards;    // R[j][k]: after task j, on regime k (Eq. 15)
   std::vector<std::vector<PlantMeans>> plant;  // a physical plant's output, like rewards (empty for Eq. 4)
   std::vector<CurvePoint> curve;
-  std::vector<UpdateRecord> updates;               // every PPO update (experiment.train_stats)
+  std::vector<UpdateRecord> updates;               // every update of the learner (experiment.train_stats)
   std::vector<ConsolidationEvent> consolidations;  // every consolidation of the regularizer
   StreamTotals online;
   long run_steps = 0;  // env steps trained so far
@@ -115,7 +110,7 @@ struct TaskSnapshot {
   std::string regime;                  // the regime just trained
   long steps;                          // env steps of this task
   const std::vector<double>& rewards;  // R[task][k] for every regime k
-  const PpoAgent& agent;
+  const Learner& agent;
   const Regularizer* regularizer;
   const RunResult& history;    // everything up to and including this task
   std::string protocol_state;  // the stream's and the consolidation schedule's state, for --resume
@@ -131,7 +126,7 @@ struct RunObserver {
 // and the regularizer back in the state they had after the last of them.
 struct ResumePoint {
   RunResult history;
-  std::function<void(PpoAgent&, Regularizer*)> restore;
+  std::function<void(Learner&, Regularizer*)> restore;
   std::string protocol_state;  // TaskSnapshot::protocol_state of that task end
 };
 
@@ -156,14 +151,22 @@ struct TaskMasks {
 };
 
 // Mean per-step reward of the deterministic policy on each regime's eval split.
-std::vector<double> evaluate_all(const PpoAgent& agent, const ExperimentData& data, const EnvConfig& env,
+std::vector<double> evaluate_all(const Learner& agent, const ExperimentData& data, const EnvConfig& env,
                                  const TaskMasks& masks = {});
 // A physical plant's mean output under the deterministic policy on each regime's eval split.
-std::vector<PlantMeans> evaluate_plant_all(const PpoAgent& agent, const ExperimentData& data, const EnvConfig& env,
+std::vector<PlantMeans> evaluate_plant_all(const Learner& agent, const ExperimentData& data, const EnvConfig& env,
                                            const TaskMasks& masks = {});
 
 // (R − R_random) / (R_oracle − R_random): 0 for random controls, 1 for the oracle.
 double normalized_score(double reward, double oracle, double random);
+
+// The continual-learning methods hook into PPO's update (core/rl/regularizer.hpp); the method
+// table pairs them with PPO alone. Throws InputError for another learner.
+PpoAgent& method_learner(Learner& learner);
+
+// A fresh learner of `kind` for the config's networks and hyperparameters, from `seed`.
+std::unique_ptr<Learner> make_learner(LearnerKind kind, int observation_size, int action_size, const Config& config,
+                                      int seed);
 
 // Trains one run through `tasks` (from `resume` if given). A run whose numbers stop being
 // finite comes back `failed` with the reason; one stopped by observer.stop, `interrupted`.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 
 #include "core/common/csv.hpp"
@@ -171,18 +172,48 @@ std::string learning_curves_csv(const std::vector<RunResult>& runs, const Experi
   return csv.text();
 }
 
+namespace {
+
+// train_stats.csv's quantities: PPO's when a PPO run (or no run) is there, then SAC's not among
+// them when a SAC run is; a run leaves the others' columns blank.
+std::vector<std::string> update_columns(const std::vector<RunResult>& runs, std::size_t actions) {
+  bool ppo = false, sac = false;
+  for (const auto& run : runs) (method_info(run.spec.method).learner == LearnerKind::sac ? sac : ppo) = true;
+  std::vector<std::string> names;
+  if (ppo || !sac) names = update_quantity_names(LearnerKind::ppo, actions);
+  if (sac) {
+    for (const std::string& name : update_quantity_names(LearnerKind::sac, actions)) {
+      if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+    }
+  }
+  return names;
+}
+
+}  // namespace
+
 std::string train_stats_csv(const std::vector<RunResult>& runs, const ExperimentData& data) {
   std::vector<std::string> columns = with_cycle({"method", "lambda", "seed", "task", "step"}, "task", data);
   const std::size_t actions = data.protocol.plant->action_count();
-  for (const std::string& name : update_quantity_names(actions)) columns.push_back(name);
+  const std::vector<std::string> quantities = update_columns(runs, actions);
+  columns.insert(columns.end(), quantities.begin(), quantities.end());
   CsvTable csv(columns);
   for (const auto& run : runs) {
+    // Where each of the run's quantities goes among the columns.
+    const std::vector<std::string> names = update_quantity_names(method_info(run.spec.method).learner, actions);
+    std::vector<std::size_t> slot;
+    slot.reserve(names.size());
+    for (const std::string& name : names)
+      slot.push_back(
+          static_cast<std::size_t>(std::find(quantities.begin(), quantities.end(), name) - quantities.begin()));
+    std::vector<double> values(quantities.size());
     for (const auto& record : run.updates) {
       CsvRow row = run_columns(run.spec);
       add_cycle(row, run, record.task, data)
           .add(data.regimes[run.tasks[record.task]].config.name)
           .add(static_cast<int>(record.step));
-      for (const double v : update_quantities(record, actions)) row.add_or_blank(v);
+      std::fill(values.begin(), values.end(), std::numeric_limits<double>::quiet_NaN());
+      for (std::size_t q = 0; q < slot.size(); ++q) values[slot[q]] = record.values[q];
+      for (const double v : values) row.add_or_blank(v);
       csv.add(row);
     }
   }

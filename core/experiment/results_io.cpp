@@ -11,6 +11,7 @@
 #include "core/common/csv_reader.hpp"
 #include "core/common/errors.hpp"
 #include "core/experiment/machine_record.hpp"
+#include "core/experiment/method_table.hpp"
 #include "core/experiment/results_csv.hpp"
 
 namespace otec {
@@ -193,12 +194,11 @@ void read_updates(const CsvFile& csv, const ExperimentData& data, const std::map
                   std::vector<RunResult>& runs) {
   const std::size_t task_col = csv.column("task"), step_col = csv.column("step");
   const std::size_t actions = data.protocol.plant->action_count();
-  const std::vector<std::string> names = update_quantity_names(actions);
-  std::vector<std::size_t> columns;
-  columns.reserve(names.size());
-  for (const std::string& name : names) columns.push_back(csv.column(name));
   for (std::size_t r = 0; r < csv.rows(); ++r) {
     RunResult& run = run_of_row(csv, r, index, runs);
+    std::vector<std::size_t> columns;
+    for (const std::string& name : update_quantity_names(method_info(run.spec.method).learner, actions))
+      columns.push_back(csv.column(name));
     const std::size_t regime = regime_at(csv, r, task_col, data);
     const std::size_t task = task_position(csv, r, run, regime, run.updates.empty() ? 0 : run.updates.back().task, data,
                                            "task not trained by this run, or out of order");
@@ -207,7 +207,7 @@ void read_updates(const CsvFile& csv, const ExperimentData& data, const std::map
       values[q] =
           csv.text(r, columns[q]).empty() ? std::numeric_limits<double>::quiet_NaN() : csv.number(r, columns[q]);
     }
-    run.updates.push_back(update_record(task, csv.integer(r, step_col), values.data(), actions));
+    run.updates.push_back({task, csv.integer(r, step_col), std::move(values)});
   }
 }
 

@@ -6,7 +6,7 @@ namespace {
 class SequentialTasks : public TaskStrategy {
  public:
   explicit SequentialTasks(long timesteps_per_task) : timesteps_per_task_(timesteps_per_task) {}
-  void train_task(PpoAgent& agent, std::size_t task, RegimeStream& stream, Regularizer* regularizer,
+  void train_task(Learner& agent, std::size_t task, RegimeStream& stream, Regularizer* regularizer,
                   const AfterRollout& after_rollout) override {
     const bool reset = stream.begin_task(task);
     agent.train_task(stream, timesteps_per_task_, regularizer, after_rollout, reset);
@@ -22,13 +22,14 @@ class SingleTaskReference : public SequentialTasks {
   bool fresh_agent(std::size_t task) const override { return task > 0; }
 };
 
-// One environment per task, visited in turn (T1, T2, …, TK, T1, …), each episode continuing
-// where it stood; task j is the j-th K-th of the rollouts, as many as a sequential task has.
+// One environment per task, visited in turn (T1, T2, …, TK, T1, …) for one update's steps each,
+// each episode continuing where it stood; task j is the j-th K-th of the updates, as many as a
+// sequential task has.
 class RoundRobin : public TaskStrategy {
  public:
   RoundRobin(const Config& config, const ExperimentData& data, const std::vector<std::size_t>& tasks,
              std::size_t tasks_done)
-      : n_steps_(config.ppo.n_steps),
+      : n_steps_(config.ppo.n_steps),  // PPO's rollout: the multitask reference is PPO's
         rollouts_per_task_((config.experiment.timesteps_per_task + n_steps_ - 1) / n_steps_) {
     const auto count = static_cast<long>(tasks.size());
     const long done = static_cast<long>(tasks_done) * rollouts_per_task_;
@@ -42,15 +43,15 @@ class RoundRobin : public TaskStrategy {
     }
   }
 
-  void train_task(PpoAgent& agent, std::size_t task, RegimeStream& /*stream*/, Regularizer* regularizer,
+  void train_task(Learner& agent, std::size_t task, RegimeStream& /*stream*/, Regularizer* regularizer,
                   const AfterRollout& after_rollout) override {
     for (long r = 0; r < rollouts_per_task_; ++r) {
       const auto k = static_cast<std::size_t>((static_cast<long>(task) * rollouts_per_task_ + r) %
                                               static_cast<long>(envs_.size()));
       agent.set_cursor(cursors_[k]);
-      agent.collect_rollout(envs_[k]);
+      // One rollout and its update, the episode going on where it stood.
+      agent.train_task(envs_[k], n_steps_, regularizer, nullptr, false);
       cursors_[k] = agent.cursor();
-      agent.update(regularizer);
       after_rollout((r + 1) * n_steps_);
     }
   }
@@ -59,7 +60,7 @@ class RoundRobin : public TaskStrategy {
  private:
   long n_steps_, rollouts_per_task_;
   std::vector<OtecEnv> envs_;
-  std::vector<PpoAgent::EnvCursor> cursors_;
+  std::vector<EnvCursor> cursors_;
 };
 
 }  // namespace

@@ -10,7 +10,7 @@
 
 #include "core/env/regime_stream.hpp"
 #include "core/experiment/protocol.hpp"
-#include "core/rl/ppo_agent.hpp"
+#include "core/rl/learner.hpp"
 
 namespace otec {
 
@@ -20,8 +20,8 @@ class TaskStrategy {
   virtual ~TaskStrategy() = default;
   // Whether task j starts from a fresh agent (the run's seed) instead of the one before.
   virtual bool fresh_agent(std::size_t /*task*/) const { return false; }
-  // Trains `agent` on task j of the run, one rollout and update at a time.
-  virtual void train_task(PpoAgent& agent, std::size_t task, RegimeStream& stream, Regularizer* regularizer,
+  // Trains `agent` on task j of the run, one update at a time.
+  virtual void train_task(Learner& agent, std::size_t task, RegimeStream& stream, Regularizer* regularizer,
                           const AfterRollout& after_rollout) = 0;
   // Whether the regime stream holds the run's position, which a checkpoint then keeps; a
   // strategy with environments of its own rebuilds them on resume from the tasks done.

@@ -64,7 +64,7 @@ struct LifeHour {
   double reward = 0.0;
 };
 
-class LifeEnv {
+class LifeEnv final : public Environment {
  public:
   // `sea` must outlive the env (the configs are copied). Stream `sensor_stream` of `sensor_seed`
   // draws the bias's walk. A life longer than the sea starts the sea over (give it the hours the
@@ -74,10 +74,10 @@ class LifeEnv {
 
   // A new episode. The first starts the life at the sea's first hour; later ones go on from
   // where the plant and the sea stand.
-  const float* reset();
+  const float* reset() override;
   // The learner's action: the three setpoints and the cleaning decision as life.cleaning_action
   // reads it.
-  StepResult step(const float* action);
+  StepResult step(const float* action) override;
   // The setpoints of `action` and an operator's own cleaning decision (the classical
   // controllers), taken at a decision hour only.
   StepResult step(const float* action, bool clean);

@@ -1,6 +1,7 @@
 #include "core/nn/mlp.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <type_traits>
 
 #include "core/common/errors.hpp"
@@ -181,6 +182,44 @@ template <typename Scalar>
 void Mlp<Scalar>::backward_absolute(const Scalar* params, const ConstMatrixRef& input, const ConstMatrixRef& d_output,
                                     MlpWorkspace<Scalar>& ws, Scalar* absolute_grads) const {
   backpropagate<PerSample::absolute>(params, input, d_output, ws, absolute_grads);
+}
+
+template <typename Scalar>
+void Mlp<Scalar>::backward_input(const Scalar* params, const ConstMatrixRef& d_output, MlpWorkspace<Scalar>& ws,
+                                 Eigen::Ref<Matrix> d_input) const {
+  const Eigen::Index batch = ws.batch;
+  const auto& layers = shape_.layers();
+  ws.deltas.back().leftCols(batch) = d_output;
+  for (std::size_t l = layers.size(); l-- > 0;) {
+    const DenseLayer& layer = layers[l];
+    const ConstMap<Scalar> w(params + layer.weight_offset, layer.out, layer.in);
+    const auto delta = ws.deltas[l].leftCols(batch);
+    if (l == 0) {
+      using Gate = decltype(delta);
+      input_gradient(w, delta, d_input, ws.gemm_scratch, static_cast<const Gate*>(nullptr));
+      break;
+    }
+    auto previous = ws.deltas[l - 1].leftCols(batch);
+    const auto a = ws.activations[l - 1].leftCols(batch);
+    if (shape_.activation() == Activation::relu) {
+      input_gradient(w, delta, previous, ws.gemm_scratch, &a);
+    } else {
+      input_gradient(w, delta, previous, ws.gemm_scratch, static_cast<const decltype(a)*>(nullptr));
+      previous.array() *= Scalar(1) - a.array().square();
+    }
+  }
+}
+
+template <typename Scalar>
+void Mlp<Scalar>::init_glorot_uniform(Scalar* params, Rng& rng) const {
+  for (const DenseLayer& layer : shape_.layers()) {
+    const double limit = std::sqrt(6.0 / static_cast<double>(layer.in + layer.out));
+    Map<Scalar> w(params + layer.weight_offset, layer.out, layer.in);
+    for (Eigen::Index c = 0; c < layer.in; ++c) {
+      for (Eigen::Index r = 0; r < layer.out; ++r) w(r, c) = static_cast<Scalar>(limit * (2.0 * rng.uniform() - 1.0));
+    }
+    VectorMap<Scalar>(params + layer.bias_offset, layer.out).setZero();
+  }
 }
 
 template <typename Scalar>

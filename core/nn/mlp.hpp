@@ -81,8 +81,15 @@ class Mlp {
   void backward_absolute(const Scalar* params, const ConstMatrixRef& input, const ConstMatrixRef& d_output,
                          MlpWorkspace<Scalar>& ws, Scalar* absolute_grads) const;
 
+  // d(loss)/d(input) alone (no parameter gradient), given d(loss)/d(output) for the last
+  // forward's batch: what SAC's actor loss needs of a critic, ∂Q/∂a. Uses ws.deltas.
+  void backward_input(const Scalar* params, const ConstMatrixRef& d_output, MlpWorkspace<Scalar>& ws,
+                      Eigen::Ref<Matrix> d_input) const;
+
   // Orthogonal weights (as torch.nn.init.orthogonal_) scaled by gains[layer]; zero biases.
   void init_orthogonal(Scalar* params, const std::vector<double>& gains, Rng& rng) const;
+  // Glorot-uniform weights, U(−l, l) with l = √(6/(in + out)) (Keras's Dense default); zero biases.
+  void init_glorot_uniform(Scalar* params, Rng& rng) const;
 
  private:
   enum class PerSample { summed, squared, absolute };  // what backpropagate adds per parameter

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "core/common/errors.hpp"
 #include "core/rl/gaussian.hpp"
@@ -38,8 +39,7 @@ PpoAgent::PpoAgent(int observation_size, int action_size, const NetworkConfig& n
   network_.initialize(params_.data(), network.log_std_init, init_rng);
 }
 
-template <class Env>
-void PpoAgent::start_task(Env& env) {
+void PpoAgent::start_task(Environment& env) {
   last_obs_ = env.reset();
   last_episode_start_ = true;
 }
@@ -49,8 +49,7 @@ float PpoAgent::value_of(const float* observation) {
   return network_.critic().forward(params_.data() + network_.critic_offset(), step_obs_, step_critic_ws_)(0, 0);
 }
 
-template <class Env>
-void PpoAgent::collect_rollout(Env& env) {
+void PpoAgent::collect_rollout(Environment& env) {
   const auto gamma = static_cast<float>(config_.gamma);
   const float* log_std = params_.data() + network_.log_std_offset();
   for (Eigen::Index step = 0; step < buffer_.size(); ++step) {
@@ -170,8 +169,7 @@ UpdateStats PpoAgent::update(Regularizer* regularizer) {
   return stats;
 }
 
-template <class Env>
-void PpoAgent::train_task(Env& env, long timesteps, Regularizer* regularizer,
+void PpoAgent::train_task(Environment& env, long timesteps, Regularizer* regularizer,
                           const std::function<void(long)>& after_rollout, bool reset) {
   if (reset) start_task(env);
   long done = 0;
@@ -183,15 +181,37 @@ void PpoAgent::train_task(Env& env, long timesteps, Regularizer* regularizer,
   }
 }
 
-template void PpoAgent::start_task(OtecEnv&);
-template void PpoAgent::start_task(RegimeStream&);
-template void PpoAgent::collect_rollout(OtecEnv&);
-template void PpoAgent::collect_rollout(RegimeStream&);
-template void PpoAgent::train_task(OtecEnv&, long, Regularizer*, const std::function<void(long)>&, bool);
-template void PpoAgent::train_task(RegimeStream&, long, Regularizer*, const std::function<void(long)>&, bool);
-template void PpoAgent::start_task(LifeEnv&);
-template void PpoAgent::collect_rollout(LifeEnv&);
-template void PpoAgent::train_task(LifeEnv&, long, Regularizer*, const std::function<void(long)>&, bool);
+std::vector<double> PpoAgent::update_quantities(double penalty) const {
+  const UpdateStats& s = last_update_;
+  std::vector<double> values = {s.policy_loss,   s.value_loss,         s.entropy,        s.approx_kl,
+                                s.clip_fraction, s.explained_variance, s.grad_norm_mean, penalty};
+  const int actions = network_.action_size();
+  values.reserve(values.size() + static_cast<std::size_t>(actions));
+  for (int d = 0; d < actions; ++d) values.push_back(s.log_std[static_cast<std::size_t>(d)]);
+  return values;
+}
+
+LearnerState PpoAgent::state() const {
+  return {{{"adam_m", adam_.first_moment()}, {"adam_v", adam_.second_moment()}},
+          {{"adam_step", adam_.step_count()}},
+          {{"action", action_rng_.state()}, {"minibatch", minibatch_rng_.state()}, {"fisher", fisher_rng_.state()}}};
+}
+
+void PpoAgent::restore(const LearnerState& state) {
+  const Eigen::VectorXf& m = state_vector(state, "adam_m");
+  const Eigen::VectorXf& v = state_vector(state, "adam_v");
+  if (m.size() != params_.size() || v.size() != params_.size()) {
+    throw std::invalid_argument("Adam's moments do not match the network");
+  }
+  adam_.first_moment() = m;
+  adam_.second_moment() = v;
+  adam_.step_count() = state_integer(state, "adam_step");
+  if (!action_rng_.set_state(state_generator(state, "action")) ||
+      !minibatch_rng_.set_state(state_generator(state, "minibatch")) ||
+      !fisher_rng_.set_state(state_generator(state, "fisher"))) {
+    throw std::invalid_argument("damaged random-generator state");
+  }
+}
 
 Eigen::MatrixXf PpoAgent::deterministic_actions(const Eigen::Ref<const Eigen::MatrixXf>& observations) const {
   return deterministic_actions(observations, params_);

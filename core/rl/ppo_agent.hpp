@@ -15,24 +15,13 @@
 #include "core/life/life_env.hpp"
 #include "core/nn/adam.hpp"
 #include "core/rl/actor_critic.hpp"
+#include "core/rl/learner.hpp"
 #include "core/rl/ppo_loss.hpp"
 #include "core/rl/regularizer.hpp"
+#include "core/rl/rng_streams.hpp"
 #include "core/rl/rollout_buffer.hpp"
 
 namespace otec {
-
-// Independent random streams of one seed, so that adding a use never shifts another.
-// A replay method's memory minibatches of task k draw from stream kMemoryStream + k; a method's
-// task sample of consolidation segment s from kSampleStream + s.
-enum RngStream : std::uint64_t {
-  kInitStream = 0,
-  kActionStream = 1,
-  kMinibatchStream = 2,
-  kFisherStream = 3,
-  kMixingStream = 4,  // the gradual protocol's draws of which regime serves a step
-  kMemoryStream = 1000,
-  kSampleStream = 2000
-};
 
 // What one update did, as SB3 logs it under train/: means over every minibatch of every epoch.
 struct UpdateStats {
@@ -45,16 +34,19 @@ struct UpdateStats {
   std::array<double, kMaxActionSize> log_std{};  // after the update (the network's action_size() of them)
 };
 
-class PpoAgent {
+class PpoAgent final : public Learner {
  public:
   // `action_size`: the plant's controls (PlantInfo::action_count).
   PpoAgent(int observation_size, int action_size, const NetworkConfig& network, const PpoConfig& ppo,
            std::uint64_t seed);
 
   const ActorCritic<float>& network() const { return network_; }
-  const NetworkConfig& network_config() const { return network_config_; }
-  Eigen::VectorXf& parameters() { return params_; }
-  const Eigen::VectorXf& parameters() const { return params_; }
+  const NetworkConfig& network_config() const override { return network_config_; }
+  LearnerKind kind() const override { return LearnerKind::ppo; }
+  int observation_size() const override { return static_cast<int>(network_.actor().shape().inputs()); }
+  int action_size() const override { return network_.action_size(); }
+  Eigen::VectorXf& parameters() override { return params_; }
+  const Eigen::VectorXf& parameters() const override { return params_; }
   Adam& optimizer() { return adam_; }
   const RolloutBuffer& buffer() const { return buffer_; }
   Rng& fisher_rng() { return fisher_rng_; }
@@ -66,40 +58,34 @@ class PpoAgent {
   const Adam& optimizer() const { return adam_; }
   const PpoConfig& config() const { return config_; }
 
-  // Resets the env (SB3 resets at every learn(): a task switch). `Env` is an OtecEnv, a
-  // RegimeStream (the protocols' training stream) or a LifeEnv (the plant's life); each is
-  // instantiated in ppo_agent.cpp.
-  template <class Env>
-  void start_task(Env& env);
-  // Where the current environment's episode stands: what a rollout continues from. The
-  // multitask reference keeps one per environment and switches between them.
-  struct EnvCursor {
-    const float* observation = nullptr;
-    bool episode_start = true;
-  };
-  EnvCursor cursor() const { return {last_obs_, last_episode_start_}; }
-  void set_cursor(const EnvCursor& cursor) {
+  // Resets the env (SB3 resets at every learn(): a task switch).
+  void start_task(Environment& env) override;
+  EnvCursor cursor() const override { return {last_obs_, last_episode_start_}; }
+  void set_cursor(const EnvCursor& cursor) override {
     last_obs_ = cursor.observation;
     last_episode_start_ = cursor.episode_start;
   }
-  template <class Env>
-  void collect_rollout(Env& env);
+  void collect_rollout(Environment& env);
   UpdateStats update(Regularizer* regularizer);
   const UpdateStats& last_update() const { return last_update_; }
 
-  // Trains until at least `timesteps` env steps, in whole rollouts; calls `after_rollout`
-  // with the steps done so far after each update. `reset`: start a new episode first (else
-  // the rollouts continue the stream where the last one stopped: gradual shifts).
-  template <class Env>
-  void train_task(Env& env, long timesteps, Regularizer* regularizer, const std::function<void(long)>& after_rollout,
-                  bool reset = true);
+  // Trains in whole rollouts, calling `after_update` after each rollout's update. `reset`: a
+  // new episode first (else the rollouts continue the stream where the last one stopped:
+  // gradual shifts).
+  void train_task(Environment& env, long timesteps, Regularizer* regularizer,
+                  const std::function<void(long)>& after_update, bool reset = true) override;
+  long update_steps() const override { return config_.n_steps; }
+  std::vector<double> update_quantities(double penalty) const override;
 
-  // The deterministic policy's actions (act × n) for observations (obs × n): the mean, or
-  // tanh of it for the squashed policy.
-  Eigen::MatrixXf deterministic_actions(const Eigen::Ref<const Eigen::MatrixXf>& observations) const;
-  // The same with other parameters of this network (a task-aware method's per-task parameters).
+  // The deterministic policy's actions: the mean, or tanh of it for the squashed policy.
+  Eigen::MatrixXf deterministic_actions(const Eigen::Ref<const Eigen::MatrixXf>& observations) const override;
   Eigen::MatrixXf deterministic_actions(const Eigen::Ref<const Eigen::MatrixXf>& observations,
-                                        const Eigen::VectorXf& parameters) const;
+                                        const Eigen::VectorXf& parameters) const override;
+
+  // Adam's moments (adam_m, adam_v) and step (adam_step), and the action, minibatch and Fisher
+  // streams.
+  LearnerState state() const override;
+  void restore(const LearnerState& state) override;
 
  private:
   float value_of(const float* observation);

@@ -1,0 +1,43 @@
+#pragma once
+// SAC's networks in one flat parameter vector [actor | Q₁ | Q₂], so the continual-learning
+// methods see one vector as they do PPO's: the actor maps an observation to the mean and log σ
+// of a Gaussian (state-dependent σ, log σ clipped to [−20, 2] as Continual World's MlpActor),
+// whose samples are squashed by tanh; each critic maps (observation, action) to Q. The target
+// critics are a second vector of the critics' length.
+#include <Eigen/Dense>
+
+#include "core/common/rng.hpp"
+#include "core/nn/mlp.hpp"
+#include "core/rl/ppo_config.hpp"
+
+namespace otec {
+
+constexpr double kSacLogStdMin = -20.0, kSacLogStdMax = 2.0;
+
+template <typename Scalar>
+class SacNetwork {
+ public:
+  SacNetwork(int observation_size, const NetworkConfig& config, int action_size);
+
+  const Mlp<Scalar>& actor() const { return actor_; }    // obs → [μ; log σ] (2·actions rows)
+  const Mlp<Scalar>& critic() const { return critic_; }  // [obs; action] → Q (both critics' shape)
+  int observation_size() const { return observation_size_; }
+  int action_size() const { return action_size_; }
+  Eigen::Index actor_count() const { return actor_.shape().parameter_count(); }
+  Eigen::Index critic_count() const { return critic_.shape().parameter_count(); }  // one critic
+  // Where critic k (0 or 1) starts in the flat vector; in the target vector it starts at k·critic_count().
+  Eigen::Index critic_offset(int k) const { return actor_count() + k * critic_count(); }
+  Eigen::Index parameter_count() const { return actor_count() + 2 * critic_count(); }
+
+  // Glorot-uniform weights and zero biases (Keras's Dense defaults, which Continual World uses).
+  void initialize(Scalar* params, Rng& rng) const;
+
+ private:
+  int observation_size_, action_size_;
+  Mlp<Scalar> actor_, critic_;
+};
+
+extern template class SacNetwork<float>;
+extern template class SacNetwork<double>;
+
+}  // namespace otec
