@@ -59,29 +59,44 @@ void SacLoss<Scalar>::sample(const Scalar* params, const Eigen::Ref<const Matrix
 template <typename Scalar>
 SacLossTerms SacLoss<Scalar>::evaluate(const Scalar* params, const Scalar* target, Scalar log_alpha,
                                        const SacMinibatch<Scalar>& batch, const SacCoefficients& c, Scalar* gradient) {
-  const Eigen::Index n = batch.observations.cols();
-  const Eigen::Index obs = network_.observation_size();
-  const int dims = network_.action_size();
-  const auto scale = Scalar(1) / static_cast<Scalar>(n);
   const Scalar alpha = std::exp(log_alpha);
+  SacLossTerms terms;
+  soft_backup(params, target, alpha, batch, c);
+  critic_loss(params, batch, gradient, terms);
+  const double mean_log_prob = actor_loss(params, alpha, batch, gradient, terms);
+  terms.entropy = -mean_log_prob;
+  terms.alpha_loss = -static_cast<double>(log_alpha) * (mean_log_prob + c.target_entropy);
+  terms.d_log_alpha = -(mean_log_prob + c.target_entropy);
+  return terms;
+}
+
+// y into backup_, from the targets at ã′ ~ π(·|s′).
+template <typename Scalar>
+void SacLoss<Scalar>::soft_backup(const Scalar* params, const Scalar* target, Scalar alpha,
+                                  const SacMinibatch<Scalar>& batch, const SacCoefficients& c) {
+  const Eigen::Index n = batch.observations.cols(), obs = network_.observation_size();
   const auto gamma = static_cast<Scalar>(c.gamma);
   const Mlp<Scalar>& critic = network_.critic();
-  SacLossTerms terms;
-
-  // The backup y, from the targets at ã′ ~ π(·|s′).
   sample(params, batch.next_observations, batch.next_noise, next_actor_ws_, next_actions_, next_log_probs_);
   next_input_.topLeftCorner(obs, n) = batch.next_observations;
-  next_input_.bottomLeftCorner(dims, n) = next_actions_.leftCols(n);
+  next_input_.bottomLeftCorner(network_.action_size(), n) = next_actions_.leftCols(n);
   target_q_.head(n) = critic.forward(target, next_input_.leftCols(n), target_ws_).row(0).transpose();
   const auto target_q2 = critic.forward(target + network_.critic_count(), next_input_.leftCols(n), target_ws_);
   for (Eigen::Index i = 0; i < n; ++i) {
     const Scalar soft_value = std::min(target_q_[i], target_q2(0, i)) - alpha * next_log_probs_[i];
     backup_[i] = batch.rewards[i] + gamma * (Scalar(1) - batch.terminals[i]) * soft_value;
   }
+}
 
-  // L_Q: each critic on the stored actions.
+// L_Q: each critic on the stored actions, against backup_.
+template <typename Scalar>
+void SacLoss<Scalar>::critic_loss(const Scalar* params, const SacMinibatch<Scalar>& batch, Scalar* gradient,
+                                  SacLossTerms& terms) {
+  const Eigen::Index n = batch.observations.cols(), obs = network_.observation_size();
+  const auto scale = Scalar(1) / static_cast<Scalar>(n);
+  const Mlp<Scalar>& critic = network_.critic();
   data_input_.topLeftCorner(obs, n) = batch.observations;
-  data_input_.bottomLeftCorner(dims, n) = batch.actions;
+  data_input_.bottomLeftCorner(network_.action_size(), n) = batch.actions;
   for (int k = 0; k < 2; ++k) {
     const Eigen::Index offset = network_.critic_offset(k);
     const auto q = critic.forward(params + offset, data_input_.leftCols(n), q_ws_[k]);
@@ -96,11 +111,19 @@ SacLossTerms SacLoss<Scalar>::evaluate(const Scalar* params, const Scalar* targe
                       GradientWrite::overwrite);
     }
   }
+}
 
-  // L_π: the critics at the reparameterized ã, whose gradient reaches the actor through ∂Q/∂a.
+// L_π: the critics at the reparameterized ã, whose gradient reaches the actor through ∂Q/∂a.
+// Returns mean log π(ã|s).
+template <typename Scalar>
+double SacLoss<Scalar>::actor_loss(const Scalar* params, Scalar alpha, const SacMinibatch<Scalar>& batch,
+                                   Scalar* gradient, SacLossTerms& terms) {
+  const Eigen::Index n = batch.observations.cols(), obs = network_.observation_size();
+  const auto scale = Scalar(1) / static_cast<Scalar>(n);
+  const Mlp<Scalar>& critic = network_.critic();
   sample(params, batch.observations, batch.noise, actor_ws_, pi_actions_, log_probs_);
   pi_input_.topLeftCorner(obs, n) = batch.observations;
-  pi_input_.bottomLeftCorner(dims, n) = pi_actions_.leftCols(n);
+  pi_input_.bottomLeftCorner(network_.action_size(), n) = pi_actions_.leftCols(n);
   const auto q1 = critic.forward(params + network_.critic_offset(0), pi_input_.leftCols(n), pi_ws_[0]);
   const auto q2 = critic.forward(params + network_.critic_offset(1), pi_input_.leftCols(n), pi_ws_[1]);
   double sum_log_prob = 0.0;
@@ -108,23 +131,29 @@ SacLossTerms SacLoss<Scalar>::evaluate(const Scalar* params, const Scalar* targe
     terms.actor_loss += static_cast<double>((alpha * log_probs_[i] - std::min(q1(0, i), q2(0, i))) * scale);
     sum_log_prob += static_cast<double>(log_probs_[i]);
   }
-  const double mean_log_prob = sum_log_prob / static_cast<double>(n);
-  terms.entropy = -mean_log_prob;
-  terms.alpha_loss = -static_cast<double>(log_alpha) * (mean_log_prob + c.target_entropy);
-  terms.d_log_alpha = -(mean_log_prob + c.target_entropy);
-  if (gradient == nullptr) return terms;
-
-  // ∂L_π/∂ã through the smaller critic of each sample (the min's subgradient).
-  for (int k = 0; k < 2; ++k) {
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const bool smaller = k == 0 ? q1(0, i) <= q2(0, i) : q2(0, i) < q1(0, i);
-      d_q_(0, i) = smaller ? -scale : Scalar(0);
+  if (gradient != nullptr) {
+    // ∂L_π/∂ã through the smaller critic of each sample (the min's subgradient).
+    for (int k = 0; k < 2; ++k) {
+      for (Eigen::Index i = 0; i < n; ++i) {
+        const bool smaller = k == 0 ? q1(0, i) <= q2(0, i) : q2(0, i) < q1(0, i);
+        d_q_(0, i) = smaller ? -scale : Scalar(0);
+      }
+      critic.backward_input(params + network_.critic_offset(k), d_q_.leftCols(n), pi_ws_[k], d_input_[k].leftCols(n));
     }
-    critic.backward_input(params + network_.critic_offset(k), d_q_.leftCols(n), pi_ws_[k], d_input_[k].leftCols(n));
+    actor_backward(params, alpha, batch, gradient);
   }
-  // ã = tanh(u), u = μ + σε: ∂ log π/∂u_d = 2 tanh(u_d) and ∂ log π/∂log σ_d = −1 + ∂ log π/∂u_d · σ_d ε_d
-  // (the Gaussian's −½ε² is constant under the reparameterization). log σ's clip passes no gradient
-  // outside [−20, 2].
+  return sum_log_prob / static_cast<double>(n);
+}
+
+// ã = tanh(u), u = μ + σε: ∂ log π/∂u_d = 2 tanh(u_d) and ∂ log π/∂log σ_d = −1 + ∂ log π/∂u_d · σ_d ε_d
+// (the Gaussian's −½ε² is constant under the reparameterization). log σ's clip passes no gradient
+// outside [−20, 2].
+template <typename Scalar>
+void SacLoss<Scalar>::actor_backward(const Scalar* params, Scalar alpha, const SacMinibatch<Scalar>& batch,
+                                     Scalar* gradient) {
+  const Eigen::Index n = batch.observations.cols(), obs = network_.observation_size();
+  const int dims = network_.action_size();
+  const auto scale = Scalar(1) / static_cast<Scalar>(n);
   const auto out = actor_ws_.activations.back().leftCols(n);
   for (Eigen::Index i = 0; i < n; ++i) {
     for (int d = 0; d < dims; ++d) {
@@ -140,7 +169,6 @@ SacLossTerms SacLoss<Scalar>::evaluate(const Scalar* params, const Scalar* targe
   }
   network_.actor().backward(params, batch.observations, d_actor_.leftCols(n), actor_ws_, gradient,
                             GradientWrite::overwrite);
-  return terms;
 }
 
 template class SacLoss<float>;

@@ -61,6 +61,13 @@ class SacLoss {
               MlpWorkspace<Scalar>& ws, Matrix& actions, Vector& log_probs) const;
 
  private:
+  void soft_backup(const Scalar* params, const Scalar* target, Scalar alpha, const SacMinibatch<Scalar>& batch,
+                   const SacCoefficients& c);
+  void critic_loss(const Scalar* params, const SacMinibatch<Scalar>& batch, Scalar* gradient, SacLossTerms& terms);
+  double actor_loss(const Scalar* params, Scalar alpha, const SacMinibatch<Scalar>& batch, Scalar* gradient,
+                    SacLossTerms& terms);
+  void actor_backward(const Scalar* params, Scalar alpha, const SacMinibatch<Scalar>& batch, Scalar* gradient);
+
   const SacNetwork<Scalar>& network_;
   MlpWorkspace<Scalar> actor_ws_, next_actor_ws_, target_ws_;
   MlpWorkspace<Scalar> q_ws_[2], pi_ws_[2];
