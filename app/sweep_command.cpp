@@ -103,26 +103,39 @@ std::string resume_command(const SweepOptions& o, const std::filesystem::path& o
   return line;
 }
 
-// Each run's last task checkpoint in `staging`, as the point it resumes from.
+// A checkpoint of this command's config, or an input error naming the file.
+Checkpoint read_resume_checkpoint(const std::filesystem::path& path, const std::string& config_yaml) {
+  Checkpoint c = read_checkpoint(path);
+  if (c.config_yaml != config_yaml) {
+    throw InputError("--resume: " + path.string() +
+                     " was made with another config or other flags; resume with the same ones");
+  }
+  return c;
+}
+
+// Each run's latest checkpoint in `staging`, as the point it resumes from: its last task's, or
+// the one within the task after it (experiment.checkpoint_every) when there is one.
 std::vector<std::optional<ResumePoint>> find_resume_points(const std::filesystem::path& staging,
                                                            const std::vector<RunSpec>& specs,
                                                            const std::vector<std::size_t>& tasks,
                                                            const ExperimentData& data, const std::string& config_yaml) {
   std::vector<std::optional<ResumePoint>> points(specs.size());
   for (std::size_t i = 0; i < specs.size(); ++i) {
+    const auto run = staging / run_directory_name(specs[i]);
+    int finished = -1;  // the last task position with its checkpoint
     for (std::size_t j = tasks.size(); j-- > 0;) {
       const std::size_t cycle = data.protocol.passes > 1 ? cycle_of(j, tasks.size(), data.protocol.passes) : 0;
-      const auto path =
-          staging / run_directory_name(specs[i]) / checkpoint_file_name(data.regimes[tasks[j]].config.name, cycle);
+      const auto path = run / checkpoint_file_name(data.regimes[tasks[j]].config.name, cycle);
       if (!std::filesystem::exists(path)) continue;
-      const Checkpoint c = read_checkpoint(path);
-      if (c.config_yaml != config_yaml) {
-        throw InputError("--resume: " + path.string() +
-                         " was made with another config or other flags; resume with the same ones");
-      }
-      points[i] = resume_point(c, specs[i], tasks, data, path.string());
+      points[i] = resume_point(read_resume_checkpoint(path, config_yaml), specs[i], tasks, data, path.string());
+      finished = static_cast<int>(j);
       break;
     }
+    const auto within = run / kWithinTaskCheckpointName;
+    if (!std::filesystem::exists(within)) continue;
+    const Checkpoint c = read_resume_checkpoint(within, config_yaml);
+    // One left from a task that has finished since is older than that task's checkpoint.
+    if (c.task_index == finished + 1) points[i] = resume_point(c, specs[i], tasks, data, within.string());
   }
   return points;
 }
@@ -191,7 +204,8 @@ void add_sweep_options(CLI::App& sub, SweepOptions& options, bool with_methods) 
   sub.add_option("--tasks", options.tasks, "regimes to train on, in order, e.g. T1,T2 (default: all)");
   sub.add_flag("--force", options.force, "overwrite the results already in --out");
   sub.add_flag("--resume", options.resume,
-               "continue the runs in --out from their last task checkpoints (same config and flags)")
+               "continue the runs in --out from their last checkpoints (task ends, or within a task with "
+               "experiment.checkpoint_every; same config and flags)")
       ->excludes("--force");
   sub.add_flag("--list-runs", options.list_runs,
                "print the runs these flags select (with --shard, that shard's) as CSV method,lambda,seed,run "
@@ -253,6 +267,7 @@ SweepOutcome run_sweep_command(const SweepOptions& options, const std::string& d
   InterruptWatcher watcher;
   RunObserver observer;
   observer.stop = &watcher.stop_flag();
+  observer.task_progress = [&](const TaskSnapshot& t) { checkpoints.write(make_checkpoint(t, data, config_yaml)); };
   observer.task_done = [&](const TaskSnapshot& t) {
     checkpoints.write(make_checkpoint(t, data, config_yaml));
     progress.task_done(t);

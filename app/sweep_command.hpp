@@ -17,7 +17,7 @@ struct SweepOptions {
   std::string out;  // empty: results/<name>, plus `default_subdirectory`
   std::string tasks;
   bool force = false;
-  bool resume = false;     // continue the runs in --out from their last task checkpoints
+  bool resume = false;     // continue the runs in --out from their last checkpoints
   bool list_runs = false;  // print the (sharded) run matrix as CSV and run nothing
   RunSelection selection;
   std::vector<std::string> overrides;

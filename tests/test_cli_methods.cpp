@@ -9,6 +9,7 @@
 
 #include "core/common/csv_reader.hpp"
 #include "core/common/format.hpp"
+#include "core/experiment/checkpoint.hpp"
 #include "core/experiment/method_table.hpp"
 #include "core/experiment/metrics.hpp"
 #include "tests/cli_runner.hpp"
@@ -141,6 +142,42 @@ TEST_CASE("every method survives interrupt → --resume with identical bytes, an
   evaluated.insert(ev_rows.begin() + 1, ev_rows.end());
   CHECK(final_rows.size() == kMethodCount * 4);
   CHECK(evaluated == final_rows);
+}
+
+TEST_CASE("every learner resumes within a task (experiment.checkpoint_every) to the same bytes",
+          "[cli][methods][resume]") {
+  TempDir dir;
+  const std::string flags = " --methods " + kAllMethods + " --lambda 20 --seeds 3 --threads " +
+                            std::to_string(kMethodCount) +
+                            " --set experiment.timesteps_per_task=12000 --set network.hidden=[32,32]" +
+                            " --set experiment.checkpoint_every=2000";
+  const auto whole = run_cli("-q train " + kSmoke + flags + " --out " + dir.file("whole"));
+  INFO(whole.err);
+  REQUIRE(whole.status == 0);
+  // No checkpoint within a task is left once its task has ended.
+  CHECK_FALSE(fs::exists(dir.path() / "whole/checkpoints/sac_l0_s3" / otec::kWithinTaskCheckpointName));
+
+  const std::string cut = dir.file("cut");
+  const std::string marker = cut + "/.checkpoints.partial/sac_l0_s3/" + otec::kWithinTaskCheckpointName;
+  const auto first = otec::test::interrupt_when("-q train " + kSmoke + flags + " --out " + cut, marker, "INT");
+  INFO(first.err);
+  REQUIRE(first.status == 130);
+  // The interrupted command moved its checkpoints, the one within the task too, to OUT/checkpoints.
+  const otec::Checkpoint within =
+      otec::read_checkpoint(fs::path(cut) / "checkpoints/sac_l0_s3" / otec::kWithinTaskCheckpointName);
+  CHECK(within.task_steps >= 2000);
+  CHECK(within.learner == otec::LearnerKind::sac);
+  const auto last = run_cli("-q train " + kSmoke + flags + " --out " + cut + " --resume");
+  INFO(last.err);
+  REQUIRE(last.status == 0);
+  for (const char* file : otec::test::kResultFiles) {
+    INFO(file);
+    CHECK(slurp(fs::path(cut) / file) == slurp(dir.path() / "whole" / file));
+  }
+  for (const char* file : otec::test::kTrainingFiles) {
+    INFO(file);
+    CHECK(slurp(fs::path(cut) / file) == slurp(dir.path() / "whole" / file));
+  }
 }
 
 TEST_CASE("single_task's row for task k is a fresh one-task run on T_k", "[cli][methods][single_task]") {

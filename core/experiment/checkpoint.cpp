@@ -76,6 +76,7 @@ Checkpoint make_checkpoint(const TaskSnapshot& t, const ExperimentData& data, co
   c.updates = t.history.updates;
   c.run_steps = t.history.run_steps;
   c.last_eval = t.history.last_eval;
+  c.task_steps = t.within_task ? t.steps : 0;
   c.protocol_state = t.protocol_state;
   return c;
 }
@@ -327,6 +328,7 @@ void write_history(Writer& nc, const Checkpoint& c) {
   nc.text("task_order", join(c.task_order, ","));
   nc.integer("run_steps", c.run_steps);
   nc.integer("last_eval", c.last_eval);
+  if (c.task_steps > 0) nc.integer("within_task_steps", c.task_steps);
   const int regimes = nc.dim("regime", c.regime_names.size());
   const int trained = nc.dim("trained", c.rewards.size());
   std::vector<double> rewards;
@@ -384,20 +386,23 @@ void write_history(Writer& nc, const Checkpoint& c) {
 void read_results(const Reader& in, Checkpoint& c) {
   const std::size_t regimes = c.regime_names.size();
   const std::vector<double> rewards = in.doubles("rewards");
-  if (regimes == 0 || rewards.size() != c.task_order.size() * regimes || c.task_index < 0 ||
+  // Within a task, R has the rows of the tasks before it.
+  const std::size_t trained = c.task_order.size() - (c.task_steps > 0 ? 1 : 0);
+  if (regimes == 0 || rewards.size() != trained * regimes || c.task_index < 0 ||
       c.task_order.size() != static_cast<std::size_t>(c.task_index) + 1) {
     in.fail("rewards/task_order sizes");
   }
-  for (std::size_t j = 0; j < c.task_order.size(); ++j) {
+  for (std::size_t j = 0; j < trained; ++j) {
     c.rewards.emplace_back(rewards.begin() + static_cast<std::ptrdiff_t>(j * regimes),
                            rewards.begin() + static_cast<std::ptrdiff_t>((j + 1) * regimes));
   }
   if (!in.has_variable("plant")) return;
   const std::vector<double> plant = in.doubles("plant");
-  const std::size_t rows = c.task_order.size() * regimes;
+  const std::size_t rows = trained * regimes;
+  if (rows == 0) return;
   const std::size_t quantities = plant.size() / rows;
   if (quantities == 0 || plant.size() != rows * quantities) in.fail("plant sizes");
-  for (std::size_t j = 0; j < c.task_order.size(); ++j) {
+  for (std::size_t j = 0; j < trained; ++j) {
     c.plant.emplace_back();
     for (std::size_t k = 0; k < regimes; ++k) {
       const auto first = plant.begin() + static_cast<std::ptrdiff_t>((j * regimes + k) * quantities);
@@ -438,6 +443,8 @@ void read_history(const Reader& in, Checkpoint& c) {
   c.task_order = split_names(in.text("task_order"));
   c.run_steps = static_cast<long>(in.integer("run_steps"));
   c.last_eval = static_cast<long>(in.integer("last_eval"));
+  if (in.has_attribute("within_task_steps")) c.task_steps = static_cast<long>(in.integer("within_task_steps"));
+  if (c.task_steps < 0) in.fail("within_task_steps");
   read_results(in, c);
   read_learning_curve(in, c);
   read_update_stats(in, c);
@@ -482,7 +489,8 @@ std::filesystem::path CheckpointWriter::write(const Checkpoint& c) {
     if (ec) throw RunError("cannot create " + dir.string() + ": " + ec.message());
     sync_directory(directory_);  // the run's folder: its checkpoints' own syncs do not write it
   }
-  auto path = dir / checkpoint_file_name(c.trained_through, c.cycle);
+  const auto within = dir / kWithinTaskCheckpointName;
+  auto path = c.task_steps > 0 ? within : dir / checkpoint_file_name(c.trained_through, c.cycle);
   std::string bytes;
   {
     // Only the netCDF calls are serialized; the write and its fsync run beside other runs.
@@ -490,6 +498,8 @@ std::filesystem::path CheckpointWriter::write(const Checkpoint& c) {
     bytes = netcdf_bytes(path.string(), c);
   }
   write_file_atomically(path, bytes);
+  // The task's end supersedes the checkpoint within it (a stale one is also told apart on resume).
+  if (c.task_steps == 0) std::filesystem::remove(within, ec);
   return path;
 }
 
@@ -532,6 +542,7 @@ ResumePoint resume_point(const Checkpoint& c, const RunSpec& spec, const std::ve
   point.history.run_steps = c.run_steps;
   point.history.last_eval = c.last_eval;
   point.protocol_state = c.protocol_state;
+  point.task_steps = c.task_steps;
   point.restore = [c, origin](Learner& agent, Regularizer* regularizer) {
     if (agent.kind() != c.learner || agent.parameters().size() != c.parameters.size()) {
       throw InputError(origin + ": checkpoint network does not match the config's");

@@ -49,11 +49,17 @@ struct Checkpoint {
   std::vector<CurvePoint> curve;
   std::vector<UpdateRecord> updates;  // train_stats.csv's rows so far (variables update_*)
   long run_steps = 0, last_eval = 0;
+  // > 0: a checkpoint within task task_index (experiment.checkpoint_every) after that many of its
+  // env steps; `rewards` then ends with the task before (attribute within_task_steps).
+  long task_steps = 0;
   std::string protocol_state;  // the training stream and the consolidation schedule (docs/experiments.md)
 };
 
 // "<method>_l<λ>_s<seed>", the run's checkpoint directory name.
 std::string run_directory_name(const RunSpec& spec);
+// The run's checkpoint within a task (one per run, replaced as the task goes on and removed at its end).
+constexpr const char* kWithinTaskCheckpointName = "during.nc";
+
 // "after_<regime>.nc", or under `cyclic` (cycle > 0) "after_<regime>_cycle<cycle>.nc": the
 // checkpoint of one task position, in the run's directory.
 std::string checkpoint_file_name(const std::string& regime, std::size_t cycle);

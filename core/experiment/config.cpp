@@ -129,6 +129,7 @@ void validate_learning(const Config& c, const ConfigCheck& check) {
   check.require(q.max_grad_norm >= 0, "sac.max_grad_norm", "must not be negative (0: no clip)");
   const ExperimentConfig& e = c.experiment;
   check.require(e.timesteps_per_task > 0, "experiment.timesteps_per_task", "must be positive");
+  check.require(e.checkpoint_every >= 0, "experiment.checkpoint_every", "must not be negative (0: task ends only)");
   check.require(!e.seeds.empty(), "experiment.seeds", "must list at least one seed");
   for (int s : e.seeds) {
     check.require(s >= 0, "experiment.seeds", "seeds must not be negative, got " + std::to_string(s));

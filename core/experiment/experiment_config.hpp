@@ -19,7 +19,10 @@ struct ExperimentConfig {
   std::vector<double> ablation_lambda = {0.0, 1000.0, 5000.0, 10000.0};  // λ values of `ablate` (Table V)
   int eval_interval = 0;    // env steps between learning-curve evaluations; 0 = ppo.n_steps
   double sp_alpha = 0.5;    // α of J_SP = α·S + (1 − α)·P (Eq. 14)
-  bool train_stats = true;  // write train_stats.csv: one row of diagnostics per PPO update
+  bool train_stats = true;  // write train_stats.csv: one row of diagnostics per update
+  // Env steps between checkpoints within a task (at the first update boundary past each
+  // multiple), beside the one at each task's end; 0: task ends only.
+  int checkpoint_every = 0;
   bool gradual() const { return protocol == "gradual"; }
   int passes() const { return protocol == "cyclic" ? cycles : 1; }  // times the task list is trained
 };
@@ -48,6 +51,10 @@ inline void describe(ConfigVisitor& v, ExperimentConfig& c) {
                      "write train_stats.csv: per PPO update the losses, entropy, approx KL, clip fraction, explained "
                      "variance, gradient norm, the method's penalty and log σ"},
                     "true"));
+  v.field(added_key({"checkpoint_every", &c.checkpoint_every,
+                     "env steps between checkpoints within a task (during.nc, which --resume continues from); 0 = "
+                     "at task ends only"},
+                    "0"));
 }
 
 }  // namespace otec

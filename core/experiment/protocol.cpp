@@ -267,15 +267,58 @@ std::unique_ptr<Learner> make_learner(LearnerKind kind, int observation_size, in
   return std::make_unique<PpoAgent>(observation_size, action_size, config.network, config.ppo, s);
 }
 
+namespace {
+
+// A run's learner before any training: its method's base algorithm, the config's observation,
+// the plant's controls, the seed.
+std::unique_ptr<Learner> run_learner(const Config& config, const RunSpec& spec) {
+  return make_learner(method_info(spec.method).learner, static_cast<int>(observation_size(config.pipeline.features)),
+                      static_cast<int>(plant_of(config.env).action_count()), config, spec.seed);
+}
+
+// When a run writes a checkpoint within a task: at the first update boundary past every
+// experiment.checkpoint_every env steps of the run, unless the task ends there.
+class WithinTaskCheckpoints {
+ public:
+  WithinTaskCheckpoints(long every, long run_steps) : every_(every), at_(next(run_steps)) {}
+  bool due(long run_steps, long task_steps, long steps_per_task) {
+    if (every_ <= 0 || run_steps < at_ || task_steps >= steps_per_task) return false;
+    at_ = next(run_steps);
+    return true;
+  }
+
+ private:
+  long next(long run_steps) const { return every_ > 0 ? (run_steps / every_ + 1) * every_ : 0; }
+  long every_, at_;
+};
+
+// Algorithm 1, lines 16–17: the Fisher on the task's sample (the final rollout in the paper's
+// cl.task_sample), then θ* ← θ; the schedule's λ from here on.
+void consolidate_method(Learner& learner, Regularizer& regularizer, ConsolidationSchedule& schedule, RunResult& result,
+                        std::size_t j) {
+  PpoAgent& agent = method_learner(learner);
+  regularizer.constrain(agent.parameters());
+  regularizer.end_task(
+      {agent.network(), agent.parameters(), agent.buffer().observations, agent.fisher_rng(), &agent.buffer()});
+  regularizer.set_strength(schedule.consolidate(result.run_steps, j));
+  result.consolidations.push_back(schedule.events().back());
+}
+
+// Why a run failed: run, task, env steps and what was not finite.
+std::string failure_message(const RunSpec& spec, const ExperimentData& data, const std::vector<std::size_t>& tasks,
+                            std::size_t j, long task_steps, long update_steps, const std::string& what) {
+  return spec.label() + ": task " + data.regimes[tasks[j]].config.name + " (" + std::to_string(j + 1) + " of " +
+         std::to_string(tasks.size()) + "), env steps " + std::to_string(task_steps + 1) + "-" +
+         std::to_string(task_steps + update_steps) + " of the task: " + what;
+}
+
+}  // namespace
+
 RunResult run_protocol(const Config& config, const ExperimentData& data, const RunSpec& spec,
                        const std::vector<std::size_t>& tasks, Regularizer* regularizer, const RunObserver& observer,
                        const ResumePoint* resume) {
   RunResult result;
-  const LearnerKind learner = method_info(spec.method).learner;
-  const auto fresh_agent = [&] {
-    return make_learner(learner, static_cast<int>(observation_size(config.pipeline.features)),
-                        static_cast<int>(plant_of(config.env).action_count()), config, spec.seed);
-  };
+  const auto fresh_agent = [&] { return run_learner(config, spec); };
   const ExperimentData::Protocol plan = protocol_of(config);
   RegimeStream stream(data.train, config.env, {tasks, plan.steps_per_task, plan.transition_steps},
                       Rng(static_cast<std::uint64_t>(spec.seed), kMixingStream));
@@ -289,26 +332,21 @@ RunResult run_protocol(const Config& config, const ExperimentData& data, const R
   const long interval = config.experiment.eval_interval > 0 ? config.experiment.eval_interval : config.ppo.n_steps;
   std::size_t j = result.rewards.size();
   long task_steps = 0;
+  long resumed_steps = resume != nullptr ? resume->task_steps : 0;  // of task j, by a checkpoint within it
   const std::unique_ptr<TaskStrategy> strategy = method_info(spec.method).strategy(config, data, tasks, j);
-  const auto consolidate = [&](Learner& learner_agent) {
-    // Algorithm 1, lines 16–17: the Fisher on the task's sample (the final rollout in the
-    // paper's cl.task_sample), then θ* ← θ.
-    PpoAgent& agent = method_learner(learner_agent);
-    regularizer->constrain(agent.parameters());
-    regularizer->end_task(
-        {agent.network(), agent.parameters(), agent.buffer().observations, agent.fisher_rng(), &agent.buffer()});
-    regularizer->set_strength(schedule->consolidate(result.run_steps, j));
-    result.consolidations.push_back(schedule->events().back());
-  };
+  WithinTaskCheckpoints within(strategy->uses_stream() ? config.experiment.checkpoint_every : 0, result.run_steps);
+  const auto consolidate = [&](Learner& agent) { consolidate_method(agent, *regularizer, *schedule, result, j); };
   try {
     for (; j < tasks.size(); ++j) {
       if (observer.stop_requested()) throw RunInterrupted();
-      task_steps = 0;
-      if (strategy->fresh_agent(j)) owner = fresh_agent();
+      const long done_before = resumed_steps;  // > 0: the run resumes within this task
+      resumed_steps = 0;
+      task_steps = done_before;
+      if (done_before == 0 && strategy->fresh_agent(j)) owner = fresh_agent();
       Learner& agent = *owner;
       const bool boundaries = config.cl.at_boundaries();
       const TaskMasks masks{regularizer, &tasks, j};
-      if (regularizer != nullptr && (boundaries || result.run_steps == 0)) {
+      if (regularizer != nullptr && done_before == 0 && (boundaries || result.run_steps == 0)) {
         regularizer->start_task({method_learner(agent).network(), agent.parameters(), j, tasks.size()});
       }
       const auto after_rollout = [&](long done) {
@@ -329,9 +367,15 @@ RunResult run_protocol(const Config& config, const ExperimentData& data, const R
           consolidate(agent);
           regularizer->start_task({method_learner(agent).network(), agent.parameters(), j, tasks.size()});
         }
+        if (within.due(result.run_steps, task_steps, plan.steps_per_task) && observer.task_progress) {
+          static const std::vector<double> kNoRewards;
+          observer.task_progress({spec, j, data.regimes[tasks[j]].config.name, task_steps, kNoRewards, agent,
+                                  regularizer, result,
+                                  protocol_state(stream, schedule ? &*schedule : nullptr, agent, result.online), true});
+        }
         if (observer.stop_requested()) throw RunInterrupted();
       };
-      strategy->train_task(agent, j, stream, regularizer, after_rollout);
+      strategy->train_task(agent, j, stream, regularizer, after_rollout, done_before);
       if (schedule && boundaries) consolidate(agent);
       result.rewards.push_back(evaluate_all(agent, data, config.env, masks));
       if (plant_of(config.env).physical()) result.plant.push_back(evaluate_plant_all(agent, data, config.env, masks));
@@ -344,9 +388,7 @@ RunResult run_protocol(const Config& config, const ExperimentData& data, const R
     }
   } catch (const NumericalError& e) {
     result.status = RunStatus::failed;
-    result.error = spec.label() + ": task " + data.regimes[tasks[j]].config.name + " (" + std::to_string(j + 1) +
-                   " of " + std::to_string(tasks.size()) + "), env steps " + std::to_string(task_steps + 1) + "-" +
-                   std::to_string(task_steps + owner->update_steps()) + " of the task: " + e.what();
+    result.error = failure_message(spec, data, tasks, j, task_steps, owner->update_steps(), e.what());
   } catch (const RunInterrupted&) {
     result.status = RunStatus::interrupted;
   }

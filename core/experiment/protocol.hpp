@@ -114,11 +114,15 @@ struct TaskSnapshot {
   const Regularizer* regularizer;
   const RunResult& history;    // everything up to and including this task
   std::string protocol_state;  // the stream's and the consolidation schedule's state, for --resume
+  bool within_task = false;    // a checkpoint within the task (experiment.checkpoint_every): `steps` of it
+                               // trained, `rewards` those of the task before (empty for the first)
 };
 
 struct RunObserver {
   std::function<void(const TaskSnapshot&)> task_done;  // may be called from several threads
-  const std::atomic<bool>* stop = nullptr;             // set: stop at the next step boundary
+  // Within a task, every experiment.checkpoint_every env steps (TaskSnapshot::within_task).
+  std::function<void(const TaskSnapshot&)> task_progress;
+  const std::atomic<bool>* stop = nullptr;  // set: stop at the next step boundary
   bool stop_requested() const { return stop != nullptr && stop->load(std::memory_order_relaxed); }
 };
 
@@ -128,6 +132,7 @@ struct ResumePoint {
   RunResult history;
   std::function<void(Learner&, Regularizer*)> restore;
   std::string protocol_state;  // TaskSnapshot::protocol_state of that task end
+  long task_steps = 0;         // > 0: env steps of the next task already trained (a checkpoint within it)
 };
 
 // The task order a run trains: `tasks` once, or `experiment.cycles` times under `cyclic`.

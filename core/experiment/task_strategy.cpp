@@ -7,9 +7,14 @@ class SequentialTasks : public TaskStrategy {
  public:
   explicit SequentialTasks(long timesteps_per_task) : timesteps_per_task_(timesteps_per_task) {}
   void train_task(Learner& agent, std::size_t task, RegimeStream& stream, Regularizer* regularizer,
-                  const AfterRollout& after_rollout) override {
-    const bool reset = stream.begin_task(task);
-    agent.train_task(stream, timesteps_per_task_, regularizer, after_rollout, reset);
+                  const AfterRollout& after_rollout, long done) override {
+    if (done == 0) {
+      agent.train_task(stream, timesteps_per_task_, regularizer, after_rollout, stream.begin_task(task));
+      return;
+    }
+    // The stream and the agent's cursor were restored where the checkpoint stood.
+    agent.train_task(stream, timesteps_per_task_ - done, regularizer,
+                     [&](long steps) { after_rollout(done + steps); }, false);
   }
 
  private:
@@ -44,7 +49,8 @@ class RoundRobin : public TaskStrategy {
   }
 
   void train_task(Learner& agent, std::size_t task, RegimeStream& /*stream*/, Regularizer* regularizer,
-                  const AfterRollout& after_rollout) override {
+                  const AfterRollout& after_rollout, long /*done*/) override {
+    // Never resumed within a task: uses_stream() is false, so the protocol keeps no checkpoint there.
     for (long r = 0; r < rollouts_per_task_; ++r) {
       const auto k = static_cast<std::size_t>((static_cast<long>(task) * rollouts_per_task_ + r) %
                                               static_cast<long>(envs_.size()));
