@@ -199,12 +199,13 @@ TEST_CASE("the hindsight bound's cleaning times are the best of every choice, an
   }
 }
 
-TEST_CASE("life: the bytes do not depend on the thread count, and bad input is refused naming the key", "[life][cli]") {
+TEST_CASE("life: the bytes do not depend on the thread count (PPO and SAC), and bad input is refused naming the key",
+          "[life][cli]") {
   const auto dir = std::filesystem::temp_directory_path() / "otec_life_cli";
   std::filesystem::remove_all(dir);
   const std::string config = std::string(OTEC_SOURCE_DIR) + "/configs/plant_life.yaml";
   const std::string small =
-      " --set experiment.timesteps_per_task=2048 --set \"experiment.methods=[ppo, ppo_ewc]\" "
+      " --set experiment.timesteps_per_task=2048 --set \"experiment.methods=[ppo, ppo_ewc, sac]\" "
       "--set \"experiment.seeds=[42, 43]\" --set \"life.controllers=[design_schedule]\" "
       "--set life.cycles=1";
   const CliResult one = run_cli("life " + config + " --out " + (dir / "one").string() + " --threads 1" + small);
@@ -217,7 +218,8 @@ TEST_CASE("life: the bytes do not depend on the thread count, and bad input is r
   }
   const std::string annual = slurp(dir / "one" / "life_annual.csv");
   CHECK(annual.find("hindsight,0,42,complete") != std::string::npos);
-  CHECK(lines(annual).size() == 1 + 2 * 4);  // ppo, ppo_ewc, design_schedule, hindsight × 2 seeds
+  CHECK(annual.find("sac,0,43,complete") != std::string::npos);
+  CHECK(lines(annual).size() == 1 + 2 * 5);  // ppo, ppo_ewc, sac, design_schedule, hindsight × 2 seeds
   expect_input_error(
       run_cli("life " + config + " --out " + (dir / "bad").string() + " --set \"life.controllers=[pid]\""),
       "life.controllers");

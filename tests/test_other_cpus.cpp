@@ -25,7 +25,10 @@ TEST_CASE("under an emulated Haswell (no AVX-512) training gives this machine's 
   }
   otec::test::TempDir dir;
   const std::string smoke = std::string(OTEC_SOURCE_DIR) + "/configs/smoke.yaml";
-  const std::string args = " -q train " + smoke + " --methods ppo,ppo_ewc --seeds 1 --threads 1 --out ";
+  // SAC with its schedule shrunk to the smoke config's 64 steps a task, so that it takes gradient steps.
+  const std::string args = " -q train " + smoke +
+                           " --methods ppo,ppo_ewc,sac --seeds 1 --threads 1 --set sac.update_after=16 --set "
+                           "sac.update_every=16 --set sac.start_steps=32 --set sac.batch_size=16 --out ";
   REQUIRE(run_cli(args + dir.file("here")).status == 0);
   const auto emulated = run_shell("qemu-x86_64 -cpu Haswell " + std::string(OTEC_CRL_BIN) + args + dir.file("haswell"));
   INFO(emulated.err);

@@ -195,7 +195,7 @@ std::vector<LifeScore> evaluate_tasks(const Config& config, const LifeData& data
   return scores;
 }
 
-LifePolicy agent_policy(const PpoAgent& agent, const Eigen::VectorXf* parameters) {
+LifePolicy agent_policy(const Learner& agent, const Eigen::VectorXf* parameters) {
   return [&agent, parameters](LifeEnv& env, const float* observation) {
     const Eigen::Map<const Eigen::MatrixXf> o(observation, env.observation_size(), 1);
     const Eigen::MatrixXf a =
@@ -332,6 +332,7 @@ class LearnerRun {
         seas_(evaluation_seas(config, data, seed_)),
         n_steps_(config.ppo.n_steps),
         rollouts_((config.experiment.timesteps_per_task + n_steps_ - 1) / n_steps_),
+        learner_(method_info(spec.method).learner),
         multitask_(has_role(spec.method, MethodRole::joint_reference)),
         single_task_(has_role(spec.method, MethodRole::per_task_reference)),
         curve_interval_(std::max<long>(config.experiment.eval_interval, 10 * n_steps_)) {
@@ -368,9 +369,9 @@ class LearnerRun {
   }
 
  private:
-  std::unique_ptr<PpoAgent> fresh_agent() const {
-    return std::make_unique<PpoAgent>(life_observation_size(config_.life, data_.task_inputs), kLifeActionSize,
-                                      config_.network, config_.ppo, seed_);
+  std::unique_ptr<Learner> fresh_agent() const {
+    return make_learner(learner_, life_observation_size(config_.life, data_.task_inputs), kLifeActionSize, config_,
+                        static_cast<int>(seed_));
   }
   bool stop_requested() const { return observer_.stop != nullptr && observer_.stop->load(); }
 
@@ -380,7 +381,7 @@ class LearnerRun {
     if (single_task_ && j_ > 0) agent_ = fresh_agent();
     task_steps_ = 0;
     if (regularizer_ != nullptr && (config_.cl.at_boundaries() || j_ == 0)) {
-      regularizer_->start_task({agent_->network(), agent_->parameters(), j_, run_.tasks.size()});
+      regularizer_->start_task({method_learner(*agent_).network(), agent_->parameters(), j_, run_.tasks.size()});
     }
     const auto after = [this, task](long done) { after_rollout(task, done); };
     if (multitask_) {
@@ -388,9 +389,8 @@ class LearnerRun {
       for (long r = 0; r < rollouts_; ++r) {
         const auto k = static_cast<std::size_t>((static_cast<long>(j_) * rollouts_ + r) % count);
         agent_->set_cursor(cursors_[k]);
-        agent_->collect_rollout(*all_tasks_[k].env);
+        agent_->train_task(*all_tasks_[k].env, n_steps_, regularizer_, nullptr, false);  // one rollout and update
         cursors_[k] = agent_->cursor();
-        agent_->update(regularizer_);
         after((r + 1) * n_steps_);
       }
     } else {
@@ -410,7 +410,7 @@ class LearnerRun {
     task_steps_ = done;
     if (schedule_) {
       // The detector watches the measured warm and deep water of every step served.
-      const Eigen::MatrixXf& o = agent_->buffer().observations;
+      const Eigen::MatrixXf& o = method_learner(*agent_).buffer().observations;
       for (Eigen::Index c = 0; c < o.cols(); ++c) {
         const float* column = o.col(c).data();
         const double warm = observed_warm(column), cold = observed_cold(column);
@@ -418,12 +418,12 @@ class LearnerRun {
       }
     }
     if (regularizer_ != nullptr) {
-      regularizer_->observe_rollout(agent_->buffer());
+      regularizer_->observe_rollout(method_learner(*agent_).buffer());
       regularizer_->constrain(agent_->parameters());
     }
     const long within = config_.life.curve_interval;
-    const bool curve_due =
-        within > 0 ? done / within > (done - n_steps_) / within : run_.run_steps - last_curve_ >= curve_interval_;
+    const bool curve_due = within > 0 ? done / within > (done - agent_->update_steps()) / within
+                                      : run_.run_steps - last_curve_ >= curve_interval_;
     if (curve_due) {
       const LifeScore now =
           run_stretch(seas_.seasons[task], config_, data_, &task, seed_, agent_policy(*agent_, nullptr));
@@ -432,16 +432,17 @@ class LearnerRun {
     }
     if (schedule_ && regularizer_ != nullptr && !config_.cl.at_boundaries() && schedule_->due(run_.run_steps)) {
       consolidate();
-      regularizer_->start_task({agent_->network(), agent_->parameters(), j_, run_.tasks.size()});
+      regularizer_->start_task({method_learner(*agent_).network(), agent_->parameters(), j_, run_.tasks.size()});
     }
     if (stop_requested()) throw RunInterrupted();
   }
 
   void consolidate() {
     if (regularizer_ == nullptr || !schedule_) return;  // the schedule exists only beside a regularizer
-    regularizer_->constrain(agent_->parameters());
-    regularizer_->end_task({agent_->network(), agent_->parameters(), agent_->buffer().observations,
-                            agent_->fisher_rng(), &agent_->buffer()});
+    PpoAgent& ppo = method_learner(*agent_);
+    regularizer_->constrain(ppo.parameters());
+    regularizer_->end_task(
+        {ppo.network(), ppo.parameters(), ppo.buffer().observations, ppo.fisher_rng(), &ppo.buffer()});
     regularizer_->set_strength(schedule_->consolidate(run_.run_steps, j_));
     run_.consolidations.push_back(schedule_->events().back());
   }
@@ -466,10 +467,11 @@ class LearnerRun {
   std::uint64_t seed_;
   EvaluationSeas seas_;
   long n_steps_, rollouts_;
+  LearnerKind learner_;
   bool multitask_, single_task_;
   long curve_interval_;
   LifeRun run_;
-  std::unique_ptr<PpoAgent> agent_;
+  std::unique_ptr<Learner> agent_;
   std::vector<TaskEnv> all_tasks_;
   std::vector<EnvCursor> cursors_;
   std::optional<ConsolidationSchedule> schedule_;

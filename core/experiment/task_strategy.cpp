@@ -13,8 +13,8 @@ class SequentialTasks : public TaskStrategy {
       return;
     }
     // The stream and the agent's cursor were restored where the checkpoint stood.
-    agent.train_task(stream, timesteps_per_task_ - done, regularizer,
-                     [&](long steps) { after_rollout(done + steps); }, false);
+    agent.train_task(
+        stream, timesteps_per_task_ - done, regularizer, [&](long steps) { after_rollout(done + steps); }, false);
   }
 
  private:
