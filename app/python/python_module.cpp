@@ -403,6 +403,7 @@ py::dict checkpoint_fields(const std::string& path) {
   d["observation_size"] = c.observation_size, d["action_size"] = c.action_size;
   d["hidden"] = c.network.hidden, d["activation"] = c.network.activation;
   d["distribution"] = c.network.distribution;
+  d["learner"] = learner_name(c.learner);
   d["parameters"] = owned(c.parameters);
   d["regimes"] = c.regime_names;
   py::list standardization;

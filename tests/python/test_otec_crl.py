@@ -276,6 +276,25 @@ class Checkpoints(unittest.TestCase):
                 mean = experiment.make_env(regime, "eval").mean_reward(c.policy(obs))
                 self.assertLess(abs(mean - c.rewards[-1][k]), 1e-6)
 
+    def test_a_sac_checkpoint_reproduces_its_rows(self):
+        # SAC's layout: the actor's last layer gives μ then log σ; two critics of [s; a].
+        with tempfile.TemporaryDirectory() as out:
+            subprocess.run([BINARY, "train", SMOKE, "--out", out, "--set", "experiment.seeds=[5]", "--set",
+                            "experiment.methods=[sac]", "--set", "sac.update_after=16", "--set", "sac.update_every=16",
+                            "--set", "sac.start_steps=32", "--set", "sac.batch_size=16"], check=True,
+                           capture_output=True)
+            folder = os.path.join(out, "checkpoints", "sac_l0_s5")
+            c = otec_crl.load_checkpoint(os.path.join(folder, sorted(os.listdir(folder))[-1]))
+            self.assertEqual((c.method, c.learner), ("sac", "sac"))
+            self.assertIsNone(c.log_std)
+            self.assertEqual(c.actor[-1][0].shape, (2 * c.action_size, c.hidden[-1]))
+            self.assertEqual(c.critics[1][0][0].shape, (c.hidden[0], c.observation_size + c.action_size))
+            experiment = otec_crl.Experiment.from_checkpoint(c)
+            for k, regime in enumerate(experiment.regime_names):
+                obs = experiment.regimes()[regime]["eval"]["observations"]
+                mean = experiment.make_env(regime, "eval").mean_reward(c.policy(obs))
+                self.assertLess(abs(mean - c.rewards[-1][k]), 1e-6)
+
     def test_the_readme_layout_read_with_netcdf4(self):
         try:
             import netCDF4

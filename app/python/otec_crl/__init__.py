@@ -322,29 +322,42 @@ class Checkpoint:
     actor / critic: lists of (weight (out, in), bias (out,)) float32 per layer, cut from the
     flat `parameters` by the layout of docs/checkpoints.md; log_std (3,); standardization: per regime
     (the names in `regimes`) mean and std of the four features; config: the run's resolved
-    YAML, as stored.
+    YAML, as stored. A SAC checkpoint (`learner` "sac", docs/sac.md) has an actor whose last
+    layer gives the mean then log σ, and two critics of [observation; action] (`critics`); its
+    log_std is None (σ depends on the state).
     """
 
     def __init__(self, fields):
         self.__dict__.update(fields)
-        self.actor, offset = _layers(self.parameters, self.observation_size, self.hidden, self.action_size, 0)
-        self.log_std = self.parameters[offset:offset + self.action_size]
-        self.log_std_offset = offset
-        self.critic_offset = offset + self.action_size
-        self.critic, end = _layers(self.parameters, self.observation_size, self.hidden, 1, self.critic_offset)
+        if self.learner == "sac":
+            self.actor, offset = _layers(self.parameters, self.observation_size, self.hidden, 2 * self.action_size, 0)
+            self.log_std = None
+            self.critics = []
+            for _ in range(2):
+                critic, offset = _layers(self.parameters, self.observation_size + self.action_size, self.hidden, 1,
+                                         offset)
+                self.critics.append(critic)
+            self.critic = self.critics[0]
+            end = offset
+        else:
+            self.actor, offset = _layers(self.parameters, self.observation_size, self.hidden, self.action_size, 0)
+            self.log_std = self.parameters[offset:offset + self.action_size]
+            self.log_std_offset = offset
+            self.critic_offset = offset + self.action_size
+            self.critic, end = _layers(self.parameters, self.observation_size, self.hidden, 1, self.critic_offset)
         if end != self.parameters.size:
             raise InputError(f"{self.path}: {self.parameters.size} parameters, the layout needs {end}")
 
     def policy(self, obs):
         """The deterministic action for one observation or a batch (n, obs): the Gaussian's
-        mean, or tanh of it for a tanh_gaussian policy (`distribution`)."""
+        mean, or tanh of it for a tanh_gaussian policy (`distribution`) and for SAC's."""
         x = np.asarray(obs, dtype=np.float32)
         activation = np.tanh if self.activation == "tanh" else (lambda z: np.maximum(z, np.float32(0)))
         for weight, bias in self.actor[:-1]:
             x = activation(x @ weight.T + bias)
         weight, bias = self.actor[-1]
-        mean = x @ weight.T + bias
-        return np.tanh(mean) if self.distribution == "tanh_gaussian" else mean
+        mean = (x @ weight.T + bias)[..., :self.action_size]
+        return np.tanh(mean) if self.distribution == "tanh_gaussian" or self.learner == "sac" else mean
 
     def __repr__(self):
         return (f"Checkpoint({self.method} λ={self.lambda_:g} seed {self.seed}, "
