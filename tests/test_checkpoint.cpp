@@ -60,16 +60,16 @@ TEST_CASE("checkpoint write → read → evaluate is identical", "[experiment][c
   CHECK(evaluate_checkpoint(back, config, data, "test") == rewards[2]);
   // The run so far, for --resume.
   CHECK(back.task_order == std::vector<std::string>{"T1", "T2", "T3"});
-  CHECK(back.rewards == rewards);
-  CHECK(back.run_steps == original.run_steps);
-  CHECK(back.run_steps == 3 * 64);
-  CHECK(back.last_eval == original.last_eval);
-  REQUIRE(back.curve.size() == original.curve.size());
-  REQUIRE_FALSE(back.curve.empty());
-  for (std::size_t p = 0; p < back.curve.size(); ++p) {
-    CHECK(back.curve[p].task == original.curve[p].task);
-    CHECK(back.curve[p].step == original.curve[p].step);
-    CHECK(back.curve[p].rewards == original.curve[p].rewards);
+  CHECK(back.history.rewards == rewards);
+  CHECK(back.history.run_steps == original.history.run_steps);
+  CHECK(back.history.run_steps == 3 * 64);
+  CHECK(back.history.last_eval == original.history.last_eval);
+  REQUIRE(back.history.curve.size() == original.history.curve.size());
+  REQUIRE_FALSE(back.history.curve.empty());
+  for (std::size_t p = 0; p < back.history.curve.size(); ++p) {
+    CHECK(back.history.curve[p].task == original.history.curve[p].task);
+    CHECK(back.history.curve[p].step == original.history.curve[p].step);
+    CHECK(back.history.curve[p].rewards == original.history.curve[p].rewards);
   }
 
   const auto last = load_checkpoints(dir.path(), false);

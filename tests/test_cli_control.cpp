@@ -98,7 +98,7 @@ TEST_CASE("the tanh-squashed policy trains, checkpoints and evaluates to the sam
   REQUIRE(r.status == 0);
   const otec::Checkpoint c = otec::read_checkpoint(dir.path() / "t/checkpoints/ppo_l0_s1/after_T4.nc");
   CHECK(c.network.distribution == "tanh_gaussian");
-  CHECK(c.updates.size() == 8);
+  CHECK(c.history.updates.size() == 8);
   const auto ev = run_cli("-q eval --checkpoints " + dir.file("t/checkpoints") + " --out " + dir.file("ev"));
   INFO(ev.err);
   REQUIRE(ev.status == 0);

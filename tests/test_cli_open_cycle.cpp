@@ -191,10 +191,10 @@ TEST_CASE("checkpoints of earlier writers still read, and eval of the final ones
       ++files;
       fixtures += set.string().find("fixtures") != std::string::npos ? 1 : 0;
       const std::string run = c.method + "," + otec::format_double(c.lambda) + "," + std::to_string(c.seed) + ",";
-      for (std::size_t j = 0; j < c.rewards.size(); ++j) {
+      for (std::size_t j = 0; j < c.history.rewards.size(); ++j) {
         for (std::size_t k = 0; k < c.regime_names.size(); ++k) {
-          const std::string cells =
-              "," + c.task_order[j] + "," + c.regime_names[k] + "," + otec::format_double(c.rewards[j][k]) + ",";
+          const std::string cells = "," + c.task_order[j] + "," + c.regime_names[k] + "," +
+                                    otec::format_double(c.history.rewards[j][k]) + ",";
           CHECK(std::any_of(rows.begin(), rows.end(), [&](const std::string& row) {
             return row.rfind(run, 0) == 0 && row.find(cells) != std::string::npos;
           }));

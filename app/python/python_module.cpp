@@ -417,7 +417,7 @@ py::dict checkpoint_fields(const std::string& path) {
   d["standardization"] = standardization;
   d["config"] = c.config_yaml;
   d["task_order"] = c.task_order;
-  d["rewards"] = c.rewards;
+  d["rewards"] = c.history.rewards;
   return d;
 }
 

@@ -69,13 +69,8 @@ Checkpoint make_checkpoint(const TaskSnapshot& t, const ExperimentData& data, co
   }
   c.config_yaml = config_yaml;
   for (std::size_t j = 0; j <= t.task; ++j) c.task_order.push_back(data.regimes[t.history.tasks[j]].config.name);
-  c.rewards = t.history.rewards;
-  c.plant = t.history.plant;
-  if (!c.plant.empty()) c.plant_quantities = data.protocol.plant->reported_names();
-  c.curve = t.history.curve;
-  c.updates = t.history.updates;
-  c.run_steps = t.history.run_steps;
-  c.last_eval = t.history.last_eval;
+  c.history = t.history;
+  if (!c.history.plant.empty()) c.plant_quantities = data.protocol.plant->reported_names();
   c.task_steps = t.within_task ? t.steps : 0;
   c.protocol_state = t.protocol_state;
   return c;
@@ -326,21 +321,21 @@ void read_standardization(const Reader& in, Checkpoint& c) {
 // learning curve, every update's diagnostics and the step counters (what --resume continues).
 void write_history(Writer& nc, const Checkpoint& c) {
   nc.text("task_order", join(c.task_order, ","));
-  nc.integer("run_steps", c.run_steps);
-  nc.integer("last_eval", c.last_eval);
+  nc.integer("run_steps", c.history.run_steps);
+  nc.integer("last_eval", c.history.last_eval);
   if (c.task_steps > 0) nc.integer("within_task_steps", c.task_steps);
   const int regimes = nc.dim("regime", c.regime_names.size());
-  const int trained = nc.dim("trained", c.rewards.size());
+  const int trained = nc.dim("trained", c.history.rewards.size());
   std::vector<double> rewards;
-  for (const auto& row : c.rewards) rewards.insert(rewards.end(), row.begin(), row.end());
+  for (const auto& row : c.history.rewards) rewards.insert(rewards.end(), row.begin(), row.end());
   const int v_rewards =
       nc.var("rewards", NC_DOUBLE, {trained, regimes}, "R[j][k]: mean eval reward on regime k after task j");
   if (!rewards.empty()) nc.put(v_rewards, rewards.data());
-  const int points = nc.dim("curve_point", c.curve.size());
+  const int points = nc.dim("curve_point", c.history.curve.size());
   std::vector<int> curve_task;
   std::vector<long long> curve_step;
   std::vector<double> curve_reward;
-  for (const auto& point : c.curve) {
+  for (const auto& point : c.history.curve) {
     curve_task.push_back(static_cast<int>(point.task));
     curve_step.push_back(point.step);
     curve_reward.insert(curve_reward.end(), point.rewards.begin(), point.rewards.end());
@@ -349,14 +344,14 @@ void write_history(Writer& nc, const Checkpoint& c) {
   const int v_step = nc.var("curve_step", NC_INT64, {points}, "learning curve: env steps of the run");
   const int v_reward =
       nc.var("curve_reward", NC_DOUBLE, {points, regimes}, "learning curve: mean eval reward per regime");
-  if (!c.curve.empty())
+  if (!c.history.curve.empty())
     nc.put(v_task, curve_task.data()), nc.put(v_step, curve_step.data()), nc.put(v_reward, curve_reward.data());
-  if (!c.updates.empty()) {
-    const int updates = nc.dim("update", c.updates.size());
+  if (!c.history.updates.empty()) {
+    const int updates = nc.dim("update", c.history.updates.size());
     std::vector<int> task;
     std::vector<long long> step;
     std::vector<double> stats;
-    for (const UpdateRecord& r : c.updates) {
+    for (const UpdateRecord& r : c.history.updates) {
       task.push_back(static_cast<int>(r.task));
       step.push_back(r.step);
       stats.insert(stats.end(), r.values.begin(), r.values.end());
@@ -369,9 +364,9 @@ void write_history(Writer& nc, const Checkpoint& c) {
     nc.text(v_stats, "quantities", join(names, ","));
     nc.put(v_stats, stats.data());
   }
-  if (!c.plant.empty()) {
+  if (!c.history.plant.empty()) {
     std::vector<double> plant;
-    for (const auto& row : c.plant) {
+    for (const auto& row : c.history.plant) {
       for (const PlantMeans& m : row) plant.insert(plant.end(), m.begin(), m.end());
     }
     const int v_plant =
@@ -393,8 +388,8 @@ void read_results(const Reader& in, Checkpoint& c) {
     in.fail("rewards/task_order sizes");
   }
   for (std::size_t j = 0; j < trained; ++j) {
-    c.rewards.emplace_back(rewards.begin() + static_cast<std::ptrdiff_t>(j * regimes),
-                           rewards.begin() + static_cast<std::ptrdiff_t>((j + 1) * regimes));
+    c.history.rewards.emplace_back(rewards.begin() + static_cast<std::ptrdiff_t>(j * regimes),
+                                   rewards.begin() + static_cast<std::ptrdiff_t>((j + 1) * regimes));
   }
   if (!in.has_variable("plant")) return;
   const std::vector<double> plant = in.doubles("plant");
@@ -403,10 +398,10 @@ void read_results(const Reader& in, Checkpoint& c) {
   const std::size_t quantities = plant.size() / rows;
   if (quantities == 0 || plant.size() != rows * quantities) in.fail("plant sizes");
   for (std::size_t j = 0; j < trained; ++j) {
-    c.plant.emplace_back();
+    c.history.plant.emplace_back();
     for (std::size_t k = 0; k < regimes; ++k) {
       const auto first = plant.begin() + static_cast<std::ptrdiff_t>((j * regimes + k) * quantities);
-      c.plant.back().emplace_back(first, first + static_cast<std::ptrdiff_t>(quantities));
+      c.history.plant.back().emplace_back(first, first + static_cast<std::ptrdiff_t>(quantities));
     }
   }
 }
@@ -418,9 +413,9 @@ void read_learning_curve(const Reader& in, Checkpoint& c) {
   if (task.size() != step.size() || reward.size() != task.size() * regimes) in.fail("learning curve sizes");
   for (std::size_t p = 0; p < task.size(); ++p) {
     if (!(task[p] >= 0 && task[p] < static_cast<double>(c.task_order.size()))) in.fail("learning curve task index");
-    c.curve.push_back({static_cast<std::size_t>(task[p]), static_cast<long>(step[p]),
-                       std::vector<double>(reward.begin() + static_cast<std::ptrdiff_t>(p * regimes),
-                                           reward.begin() + static_cast<std::ptrdiff_t>((p + 1) * regimes))});
+    c.history.curve.push_back({static_cast<std::size_t>(task[p]), static_cast<long>(step[p]),
+                               std::vector<double>(reward.begin() + static_cast<std::ptrdiff_t>(p * regimes),
+                                                   reward.begin() + static_cast<std::ptrdiff_t>((p + 1) * regimes))});
   }
 }
 
@@ -434,15 +429,15 @@ void read_update_stats(const Reader& in, Checkpoint& c) {
   for (std::size_t u = 0; u < task.size(); ++u) {
     if (!(task[u] >= 0 && task[u] < static_cast<double>(c.task_order.size()))) in.fail("update task index");
     const auto first = stats.begin() + static_cast<std::ptrdiff_t>(u * quantities);
-    c.updates.push_back({static_cast<std::size_t>(task[u]), static_cast<long>(step[u]),
-                         std::vector<double>(first, first + static_cast<std::ptrdiff_t>(quantities))});
+    c.history.updates.push_back({static_cast<std::size_t>(task[u]), static_cast<long>(step[u]),
+                                 std::vector<double>(first, first + static_cast<std::ptrdiff_t>(quantities))});
   }
 }
 
 void read_history(const Reader& in, Checkpoint& c) {
   c.task_order = split_names(in.text("task_order"));
-  c.run_steps = static_cast<long>(in.integer("run_steps"));
-  c.last_eval = static_cast<long>(in.integer("last_eval"));
+  c.history.run_steps = static_cast<long>(in.integer("run_steps"));
+  c.history.last_eval = static_cast<long>(in.integer("last_eval"));
   if (in.has_attribute("within_task_steps")) c.task_steps = static_cast<long>(in.integer("within_task_steps"));
   if (c.task_steps < 0) in.fail("within_task_steps");
   read_results(in, c);
@@ -533,14 +528,9 @@ ResumePoint resume_point(const Checkpoint& c, const RunSpec& spec, const std::ve
                      ", which does not begin the task order of this run; resume with the same --tasks");
   }
   ResumePoint point;
+  point.history = c.history;
   point.history.spec = spec;
   point.history.tasks = tasks;
-  point.history.rewards = c.rewards;
-  point.history.plant = c.plant;
-  point.history.curve = c.curve;
-  point.history.updates = c.updates;
-  point.history.run_steps = c.run_steps;
-  point.history.last_eval = c.last_eval;
   point.protocol_state = c.protocol_state;
   point.task_steps = c.task_steps;
   point.restore = [c, origin](Learner& agent, Regularizer* regularizer) {

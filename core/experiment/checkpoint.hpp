@@ -40,17 +40,15 @@ struct Checkpoint {
   std::vector<std::string> regime_names;
   std::vector<Standardization> standardization;
   std::string config_yaml;
-  // The run so far: training order (regime names), R rows of tasks 0..task_index, the
-  // learning curve (task index, run step, reward per regime) and the step counters.
+  // The run so far: the training order by regime name, and the results the file keeps of it —
+  // R's rows, the plant's output beside them (quantities `plant_quantities`), the learning curve,
+  // the update diagnostics (variables update_*) and the step counters; history.spec and
+  // history.tasks are the resumed run's to set.
   std::vector<std::string> task_order;
-  std::vector<std::vector<double>> rewards;
-  std::vector<std::vector<PlantMeans>> plant;  // a physical plant's output beside each R row (else empty)
-  std::vector<std::string> plant_quantities;   // what `plant` holds: the plant's reported quantities
-  std::vector<CurvePoint> curve;
-  std::vector<UpdateRecord> updates;  // train_stats.csv's rows so far (variables update_*)
-  long run_steps = 0, last_eval = 0;
+  RunResult history;
+  std::vector<std::string> plant_quantities;
   // > 0: a checkpoint within task task_index (experiment.checkpoint_every) after that many of its
-  // env steps; `rewards` then ends with the task before (attribute within_task_steps).
+  // env steps; history.rewards then ends with the task before (attribute within_task_steps).
   long task_steps = 0;
   std::string protocol_state;  // the training stream and the consolidation schedule (docs/experiments.md)
 };
