@@ -187,16 +187,19 @@ TEST_CASE("L2 anchors every regularized parameter at the latest task, L2-init at
   CHECK(init.importance() == Eigen::VectorXf::Ones(t.params.size()));  // critic included when asked
 }
 
-TEST_CASE("every method with a strength gives PPO's results bit for bit at λ = 0", "[cl][lambda0]") {
-  const Config config = load_config(kSmoke, {"experiment.timesteps_per_task=128"});
+TEST_CASE("every method with a strength gives its learner's results bit for bit at λ = 0", "[cl][lambda0]") {
+  const Config config = load_config(kSmoke, {"experiment.timesteps_per_task=128", "sac.update_after=16",
+                                             "sac.update_every=16", "sac.start_steps=32", "sac.batch_size=16"});
   const ExperimentData data = prepare_experiment(config);
   const std::vector<std::size_t> tasks = {0, 1, 2};
-  Eigen::VectorXf ppo_params;
-  RunObserver keep_ppo;
-  keep_ppo.task_done = [&](const TaskSnapshot& s) { ppo_params = s.agent.parameters(); };
-  const RunResult ppo = run_protocol(config, data, {"ppo", 0, 7}, tasks, nullptr, keep_ppo);
   const std::string method = GENERATE(from_range(methods_with_strength()));
   INFO(method);
+  // Fine-tuning on the method's own learner: ppo or sac.
+  const std::string baseline = learner_name(method_info(method).learner);
+  Eigen::VectorXf baseline_params;
+  RunObserver keep_baseline;
+  keep_baseline.task_done = [&](const TaskSnapshot& s) { baseline_params = s.agent.parameters(); };
+  const RunResult plain = run_protocol(config, data, {baseline, 0, 7}, tasks, nullptr, keep_baseline);
   Eigen::VectorXf params;
   RunObserver keep;
   keep.task_done = [&](const TaskSnapshot& s) { params = s.agent.parameters(); };
@@ -204,10 +207,11 @@ TEST_CASE("every method with a strength gives PPO's results bit for bit at λ = 
   const auto regularizer = make_regularizer(spec, config);
   REQUIRE(regularizer != nullptr);
   const RunResult run = run_protocol(config, data, spec, tasks, regularizer.get(), keep);
-  CHECK(run.rewards == ppo.rewards);
-  CHECK(run.curve.size() == ppo.curve.size());
-  REQUIRE(params.size() == ppo_params.size());
-  CHECK(std::memcmp(params.data(), ppo_params.data(), sizeof(float) * static_cast<std::size_t>(params.size())) == 0);
+  CHECK(run.rewards == plain.rewards);
+  CHECK(run.curve.size() == plain.curve.size());
+  REQUIRE(params.size() == baseline_params.size());
+  CHECK(std::memcmp(params.data(), baseline_params.data(), sizeof(float) * static_cast<std::size_t>(params.size())) ==
+        0);
 }
 
 TEST_CASE("with a huge λ every penalty method holds its important parameters at the anchor", "[cl][anchor]") {

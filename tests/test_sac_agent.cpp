@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "core/experiment/method_table.hpp"
 #include "core/experiment/protocol.hpp"
 #include "core/rl/sac_agent.hpp"
 #include "tests/malloc_counter.hpp"
@@ -140,4 +141,33 @@ TEST_CASE("SAC runs the open-cycle plant at 90 % of its optimum with 10000 steps
   const double net_kw = run.plant[0][0][0];  // the plant's first quantity: net kW on T1's eval split
   INFO("net kW " << net_kw << " optimum " << data.oracle_net_kw[0]);
   CHECK(net_kw >= 0.9 * data.oracle_net_kw[0]);
+}
+
+TEST_CASE("on SAC, L2 holds the actor at its anchor and leaves the critics free unless told", "[rl][sac][cl]") {
+  const Config config = small_sac_config();
+  const ExperimentData data = prepare_experiment(config);
+  const SacNetwork<float> net(4, config.network, kActionSize);
+  // How far the actor and the critics move over the second task, at strength λ.
+  const auto drift = [&](const std::string& method, double lambda, bool critics_too) {
+    Config c = config;
+    c.l2.regularize_critic = critics_too;
+    std::vector<Eigen::VectorXf> after;
+    RunObserver observer;
+    observer.task_done = [&after](const TaskSnapshot& s) { after.push_back(s.agent.parameters()); };
+    const RunSpec spec{method, lambda, 3};
+    const auto method_hooks = make_regularizer(spec, c);
+    const RunResult run = run_protocol(c, data, spec, {0, 1}, method_hooks.get(), observer);
+    REQUIRE(run.complete());
+    REQUIRE(after.size() == 2);
+    const Eigen::VectorXf moved = (after[1] - after[0]).cwiseAbs();
+    return std::pair{moved.head(net.actor_count()).maxCoeff(), moved.tail(2 * net.critic_count()).maxCoeff()};
+  };
+  const auto [free_actor, free_critics] = drift("sac", 0.0, false);
+  const auto [held_actor, critics] = drift("sac_l2", 1e6, false);
+  const auto [all_actor, held_critics] = drift("sac_l2", 1e6, true);
+  INFO("free " << free_actor << " " << free_critics << ", held " << held_actor << " " << critics << ", all "
+               << all_actor << " " << held_critics);
+  CHECK(held_actor < 0.2 * free_actor);
+  CHECK(critics > 0.5 * free_critics);  // Continual World's default: the actor alone
+  CHECK(held_critics < 0.2 * free_critics);
 }

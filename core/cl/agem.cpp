@@ -54,9 +54,10 @@ void Agem::observe_rollout(const RolloutBuffer& rollout) {
 
 void Agem::resume(const TaskStart& task) {
   if (!loss_) {
-    observations_ = task.network.actor().shape().inputs();
-    actions_ = task.network.action_size();
-    loss_.emplace(task.network, batch_);
+    const ActorCritic<float>& network = ppo_network(task.network, "A-GEM");
+    observations_ = network.actor().shape().inputs();
+    actions_ = network.action_size();
+    loss_.emplace(network, batch_);
     minibatch_ = Eigen::MatrixXf::Zero(observations_ + actions_ + 2, batch_);
     reference_ = Eigen::VectorXf::Zero(task.parameters.size());
     zero_returns_ = Eigen::VectorXf::Zero(batch_);
@@ -85,12 +86,13 @@ void Agem::end_task(const TaskEnd& task) {
     // The sample spans the task's rollouts, each collected by the policy of its time: their
     // log π_old would make the reference loss's ratio π_θ/π_old measure the distance to those
     // earlier policies. The reference is the policy the task ended with, so its log π.
-    const Eigen::Index obs = task.network.actor().shape().inputs();
-    const int actions = task.network.action_size();
-    MlpWorkspace<float> ws(task.network.actor().shape(), kept.cols());
-    const Eigen::MatrixXf mean = task.network.actor().forward(task.parameters.data(), kept.topRows(obs), ws);
-    const float* log_std = task.parameters.data() + task.network.log_std_offset();
-    const bool squashed = task.network.squashed();
+    const ActorCritic<float>& network = ppo_network(task.network, "A-GEM");
+    const Eigen::Index obs = network.actor().shape().inputs();
+    const int actions = network.action_size();
+    MlpWorkspace<float> ws(network.actor().shape(), kept.cols());
+    const Eigen::MatrixXf mean = network.actor().forward(task.parameters.data(), kept.topRows(obs), ws);
+    const float* log_std = task.parameters.data() + network.log_std_offset();
+    const bool squashed = network.squashed();
     for (Eigen::Index c = 0; c < kept.cols(); ++c) {
       const float* action = kept.col(c).data() + obs;
       kept(obs + actions, c) = squashed ? squashed_gaussian_log_prob(action, mean.col(c).data(), log_std, actions)

@@ -24,12 +24,12 @@ void BehaviourCloning::start_task(const TaskStart& task) {
 
 void BehaviourCloning::resume(const TaskStart& task) {
   if (network_ == nullptr) {
-    network_ = &task.network;
-    workspace_.emplace(task.network.actor().shape(), batch_);
+    network_ = &ppo_network(task.network, "behaviour cloning");
+    workspace_.emplace(network_->actor().shape(), batch_);
     // Per remembered sample, beside the state: μ* and log σ*.
-    minibatch_ = Eigen::MatrixXf::Zero(
-        task.network.actor().shape().inputs() + 2 * Eigen::Index{task.network.action_size()}, batch_);
-    d_mean_ = Eigen::MatrixXf::Zero(task.network.action_size(), batch_);
+    minibatch_ =
+        Eigen::MatrixXf::Zero(network_->actor().shape().inputs() + 2 * Eigen::Index{network_->action_size()}, batch_);
+    d_mean_ = Eigen::MatrixXf::Zero(network_->action_size(), batch_);
   }
 }
 
@@ -118,12 +118,13 @@ void BehaviourCloning::add_gradient(const Eigen::Ref<const Eigen::VectorXf>& par
 void BehaviourCloning::end_task(const TaskEnd& task) {
   const Eigen::MatrixXf states = sample_.columns(task.final_rollout_states);
   const Eigen::Index observations = states.rows();
-  MlpWorkspace<float> ws(task.network.actor().shape(), states.cols());
-  const Eigen::Index actions = task.network.action_size();
+  const ActorCritic<float>& network = ppo_network(task.network, "behaviour cloning");
+  MlpWorkspace<float> ws(network.actor().shape(), states.cols());
+  const Eigen::Index actions = network.action_size();
   Eigen::MatrixXf samples(observations + 2 * actions, states.cols());
   samples.topRows(observations) = states;
-  samples.middleRows(observations, actions) = task.network.actor().forward(task.parameters.data(), states, ws);
-  samples.bottomRows(actions).colwise() = task.parameters.segment(task.network.log_std_offset(), actions);
+  samples.middleRows(observations, actions) = network.actor().forward(task.parameters.data(), states, ws);
+  samples.bottomRows(actions).colwise() = task.parameters.segment(network.log_std_offset(), actions);
   memory_.append(samples, config_.memory_per_task);
   sample_.clear();
 }

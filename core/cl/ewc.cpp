@@ -154,8 +154,9 @@ void Ewc::consolidate(const Eigen::VectorXf& task_fisher, const Eigen::VectorXf&
 
 void Ewc::end_task(const TaskEnd& task) {
   const Eigen::MatrixXf states = sample_.columns(task.final_rollout_states);
-  consolidate(analytic_ ? analytic_fisher(task.network, task.parameters, states, config_.regularize_critic)
-                        : diagonal_fisher(task.network, task.parameters, states, task.rng, config_.regularize_critic),
+  const ActorCritic<float>& network = ppo_network(task.network, "EWC");
+  consolidate(analytic_ ? analytic_fisher(network, task.parameters, states, config_.regularize_critic)
+                        : diagonal_fisher(network, task.parameters, states, task.rng, config_.regularize_critic),
               task.parameters);
   sample_.clear();
 }

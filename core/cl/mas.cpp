@@ -28,7 +28,7 @@ Eigen::VectorXf mas_importance(const ActorCritic<float>& network, const Eigen::V
 }
 
 void Mas::end_task(const TaskEnd& task) {
-  const Eigen::VectorXf omega = mas_importance(task.network, task.parameters,
+  const Eigen::VectorXf omega = mas_importance(ppo_network(task.network, "MAS"), task.parameters,
                                                sample_.columns(task.final_rollout_states), config_.regularize_critic);
   consolidate(omega.head(regularized_count(task.network, config_.regularize_critic)), task.parameters, Combine::add);
   sample_.clear();

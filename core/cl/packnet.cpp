@@ -38,7 +38,7 @@ void PackNet::hold(const Eigen::Ref<const Eigen::VectorXf>& parameters) {
 }
 
 void PackNet::start_task(const TaskStart& task) {
-  layout(task.network, task.parameters.size());
+  layout(ppo_network(task.network, "PackNet"), task.parameters.size());
   if (static_cast<std::size_t>(slot_) != task.task) {
     throw RunError("PackNet: task " + std::to_string(task.task + 1) + " starts after " + std::to_string(slot_) +
                    " tasks were packed");
@@ -50,7 +50,7 @@ void PackNet::start_task(const TaskStart& task) {
 }
 
 void PackNet::resume(const TaskStart& task) {
-  layout(task.network, task.parameters.size());
+  layout(ppo_network(task.network, "PackNet"), task.parameters.size());
   slots_ = task.tasks;
   hold(task.parameters);
 }

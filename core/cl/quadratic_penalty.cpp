@@ -4,7 +4,7 @@
 
 namespace otec {
 
-Eigen::Index regularized_count(const ActorCritic<float>& network, bool regularize_critic) {
+Eigen::Index regularized_count(const PolicyView& network, bool regularize_critic) {
   return regularize_critic ? network.parameter_count() : network.policy_count();
 }
 

@@ -11,7 +11,7 @@ namespace otec {
 
 // How many leading parameters a method regularizes: the policy (mean net and log σ), or the
 // whole vector with the critic.
-Eigen::Index regularized_count(const ActorCritic<float>& network, bool regularize_critic);
+Eigen::Index regularized_count(const PolicyView& network, bool regularize_critic);
 
 class QuadraticPenalty : public Regularizer {
  public:

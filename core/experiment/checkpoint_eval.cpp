@@ -79,7 +79,7 @@ std::vector<double> evaluate_checkpoint(const Checkpoint& checkpoint, const Conf
   if (method != nullptr && method->task_aware()) {
     method->restore(checkpoint.method_state);
     for (const std::string& name : checkpoint.task_order) tasks.push_back(data.index_of(name));
-    method->resume({method_learner(agent).network(), agent.parameters(), tasks.size(), tasks.size()});
+    method->resume({agent.policy_view(), agent.parameters(), tasks.size(), tasks.size()});
   } else {
     method.reset();
   }

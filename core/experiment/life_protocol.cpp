@@ -381,7 +381,7 @@ class LearnerRun {
     if (single_task_ && j_ > 0) agent_ = fresh_agent();
     task_steps_ = 0;
     if (regularizer_ != nullptr && (config_.cl.at_boundaries() || j_ == 0)) {
-      regularizer_->start_task({method_learner(*agent_).network(), agent_->parameters(), j_, run_.tasks.size()});
+      regularizer_->start_task({agent_->policy_view(), agent_->parameters(), j_, run_.tasks.size()});
     }
     const auto after = [this, task](long done) { after_rollout(task, done); };
     if (multitask_) {
@@ -410,7 +410,10 @@ class LearnerRun {
     task_steps_ = done;
     if (schedule_) {
       // The detector watches the measured warm and deep water of every step served.
-      const Eigen::MatrixXf& o = method_learner(*agent_).buffer().observations;
+      // SAC has no rollout: its detected boundaries would need the steps it served (not yet kept).
+      const RolloutBuffer* rollout = agent_->last_rollout();
+      if (rollout == nullptr) throw RunError("detected boundaries need a learner with rollouts (PPO)");
+      const Eigen::MatrixXf& o = rollout->observations;
       for (Eigen::Index c = 0; c < o.cols(); ++c) {
         const float* column = o.col(c).data();
         const double warm = observed_warm(column), cold = observed_cold(column);
@@ -418,7 +421,7 @@ class LearnerRun {
       }
     }
     if (regularizer_ != nullptr) {
-      regularizer_->observe_rollout(method_learner(*agent_).buffer());
+      if (agent_->last_rollout() != nullptr) regularizer_->observe_rollout(*agent_->last_rollout());
       regularizer_->constrain(agent_->parameters());
     }
     const long within = config_.life.curve_interval;
@@ -432,17 +435,18 @@ class LearnerRun {
     }
     if (schedule_ && regularizer_ != nullptr && !config_.cl.at_boundaries() && schedule_->due(run_.run_steps)) {
       consolidate();
-      regularizer_->start_task({method_learner(*agent_).network(), agent_->parameters(), j_, run_.tasks.size()});
+      regularizer_->start_task({agent_->policy_view(), agent_->parameters(), j_, run_.tasks.size()});
     }
     if (stop_requested()) throw RunInterrupted();
   }
 
   void consolidate() {
     if (regularizer_ == nullptr || !schedule_) return;  // the schedule exists only beside a regularizer
-    PpoAgent& ppo = method_learner(*agent_);
-    regularizer_->constrain(ppo.parameters());
-    regularizer_->end_task(
-        {ppo.network(), ppo.parameters(), ppo.buffer().observations, ppo.fisher_rng(), &ppo.buffer()});
+    static const Eigen::MatrixXf kNoStates;             // a learner without rollouts (SAC)
+    const RolloutBuffer* rollout = agent_->last_rollout();
+    regularizer_->constrain(agent_->parameters());
+    regularizer_->end_task({agent_->policy_view(), agent_->parameters(),
+                            rollout != nullptr ? rollout->observations : kNoStates, agent_->method_rng(), rollout});
     regularizer_->set_strength(schedule_->consolidate(run_.run_steps, j_));
     run_.consolidations.push_back(schedule_->events().back());
   }

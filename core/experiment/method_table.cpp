@@ -179,14 +179,28 @@ std::vector<MethodInfo> other_methods() {
   };
 }
 
-// The methods on Soft Actor-Critic, the off-policy base learner (docs/sac.md).
+// The methods on Soft Actor-Critic, the off-policy base learner (docs/sac.md): fine-tuning, and
+// the methods that act on the parameters alone, as they run on PPO — the same config section,
+// strength and penalty on the policy's parameters (SAC's actor; with regularize_critic, the
+// critics too, as Continual World's regularize_critic), SI's path integral over SAC's gradient
+// steps.
 std::vector<MethodInfo> sac_methods() {
-  return {
+  std::vector<MethodInfo> methods = {
       {.name = "sac",
        .display = "SAC",
        .section = "sac",
        .meaning = "fine-tuning on SAC: Soft Actor-Critic carried from task to task, its replay buffer by sac.replay",
        .learner = LearnerKind::sac}};
+  for (const MethodInfo& on_ppo : penalty_methods()) {
+    if (on_ppo.name != "ppo_l2" && on_ppo.name != "ppo_l2_init" && on_ppo.name != "ppo_si") continue;
+    MethodInfo on_sac = on_ppo;
+    on_sac.name = "sac" + on_ppo.name.substr(3);        // sac_l2, ...
+    on_sac.display = "SAC" + on_ppo.display.substr(3);  // SAC+L2, ...
+    on_sac.meaning = on_ppo.meaning + ", on SAC";
+    on_sac.learner = LearnerKind::sac;
+    methods.push_back(std::move(on_sac));
+  }
+  return methods;
 }
 
 // The references, bounds for the learners, and the classical controllers of a physical plant.

@@ -167,12 +167,6 @@ double normalized_score(double reward, double oracle, double random) {
   return span != 0.0 ? (reward - random) / span : 0.0;
 }
 
-PpoAgent& method_learner(Learner& learner) {
-  auto* ppo = dynamic_cast<PpoAgent*>(&learner);
-  if (ppo == nullptr) throw InputError(std::string("a continual-learning method on ") + learner_name(learner.kind()));
-  return *ppo;
-}
-
 namespace {
 
 // What a checkpoint keeps of a run's stream beyond the agent and the regularizer, one line each.
@@ -223,7 +217,7 @@ RunResult resume_run(const ResumePoint& resume, const RunSpec& spec, std::size_t
   if (schedule != nullptr) {
     result.consolidations = schedule->events();
     regularizer->set_strength(schedule->strength());
-    regularizer->resume({method_learner(agent).network(), agent.parameters(), result.rewards.size(), task_count});
+    regularizer->resume({agent.policy_view(), agent.parameters(), result.rewards.size(), task_count});
   }
   return result;
 }
@@ -253,7 +247,7 @@ void take_served(RegimeStream& stream, const ExperimentData& data, long before, 
 // The rollout just trained on, for the methods that sample the whole task, then the parameters
 // for those that hold some fixed (PackNet's pruning happens at a rollout's end).
 void observe_rollout(Regularizer& regularizer, Learner& agent) {
-  regularizer.observe_rollout(method_learner(agent).buffer());
+  if (agent.last_rollout() != nullptr) regularizer.observe_rollout(*agent.last_rollout());
   regularizer.constrain(agent.parameters());
 }
 
@@ -296,10 +290,11 @@ class WithinTaskCheckpoints {
 // cl.task_sample), then θ* ← θ; the schedule's λ from here on.
 void consolidate_method(Learner& learner, Regularizer& regularizer, ConsolidationSchedule& schedule, RunResult& result,
                         std::size_t j) {
-  PpoAgent& agent = method_learner(learner);
-  regularizer.constrain(agent.parameters());
-  regularizer.end_task(
-      {agent.network(), agent.parameters(), agent.buffer().observations, agent.fisher_rng(), &agent.buffer()});
+  static const Eigen::MatrixXf kNoStates;  // a learner without rollouts (SAC)
+  const RolloutBuffer* rollout = learner.last_rollout();
+  regularizer.constrain(learner.parameters());
+  regularizer.end_task({learner.policy_view(), learner.parameters(),
+                        rollout != nullptr ? rollout->observations : kNoStates, learner.method_rng(), rollout});
   regularizer.set_strength(schedule.consolidate(result.run_steps, j));
   result.consolidations.push_back(schedule.events().back());
 }
@@ -347,7 +342,7 @@ RunResult run_protocol(const Config& config, const ExperimentData& data, const R
       const bool boundaries = config.cl.at_boundaries();
       const TaskMasks masks{regularizer, &tasks, j};
       if (regularizer != nullptr && done_before == 0 && (boundaries || result.run_steps == 0)) {
-        regularizer->start_task({method_learner(agent).network(), agent.parameters(), j, tasks.size()});
+        regularizer->start_task({agent.policy_view(), agent.parameters(), j, tasks.size()});
       }
       const auto after_rollout = [&](long done) {
         const long before = result.run_steps;
@@ -365,7 +360,7 @@ RunResult run_protocol(const Config& config, const ExperimentData& data, const R
         }
         if (schedule && regularizer != nullptr && !boundaries && schedule->due(result.run_steps)) {
           consolidate(agent);
-          regularizer->start_task({method_learner(agent).network(), agent.parameters(), j, tasks.size()});
+          regularizer->start_task({agent.policy_view(), agent.parameters(), j, tasks.size()});
         }
         if (within.due(result.run_steps, task_steps, plan.steps_per_task) && observer.task_progress) {
           static const std::vector<double> kNoRewards;

@@ -165,10 +165,6 @@ std::vector<PlantMeans> evaluate_plant_all(const Learner& agent, const Experimen
 // (R − R_random) / (R_oracle − R_random): 0 for random controls, 1 for the oracle.
 double normalized_score(double reward, double oracle, double random);
 
-// The continual-learning methods hook into PPO's update (core/rl/regularizer.hpp); the method
-// table pairs them with PPO alone. Throws InputError for another learner.
-PpoAgent& method_learner(Learner& learner);
-
 // A fresh learner of `kind` for the config's networks and hyperparameters, from `seed`.
 std::unique_ptr<Learner> make_learner(LearnerKind kind, int observation_size, int action_size, const Config& config,
                                       int seed);

@@ -1,6 +1,10 @@
 #include "core/rl/actor_critic.hpp"
 
 #include <cmath>
+#include <string>
+#include <type_traits>
+
+#include "core/common/errors.hpp"
 
 namespace otec {
 
@@ -22,6 +26,21 @@ void ActorCritic<Scalar>::initialize(Scalar* params, double log_std_init, Rng& r
   actor_.init_orthogonal(params, actor_gains, rng);
   for (int d = 0; d < action_size_; ++d) params[log_std_offset() + d] = static_cast<Scalar>(log_std_init);
   critic_.init_orthogonal(params + critic_offset_, critic_gains, rng);
+}
+
+template <typename Scalar>
+const ActorCritic<float>* ActorCritic<Scalar>::actor_critic() const {
+  if constexpr (std::is_same_v<Scalar, float>) {
+    return this;
+  } else {
+    return nullptr;  // the double network of the finite-difference tests
+  }
+}
+
+const ActorCritic<float>& ppo_network(const PolicyView& policy, const char* method) {
+  const ActorCritic<float>* network = policy.actor_critic();
+  if (network == nullptr) throw RunError(std::string(method) + " runs on PPO's network only");
+  return *network;
 }
 
 template class ActorCritic<float>;

@@ -4,6 +4,7 @@
 #include <Eigen/Dense>
 
 #include "core/nn/mlp.hpp"
+#include "core/rl/policy_view.hpp"
 #include "core/rl/ppo_config.hpp"
 
 namespace otec {
@@ -13,20 +14,21 @@ namespace otec {
 constexpr int kMaxActionSize = 4;
 
 template <typename Scalar>
-class ActorCritic {
+class ActorCritic final : public PolicyView {
  public:
   // `action_size`: the plant's controls (the mean net's outputs and log σ's entries).
   ActorCritic(int observation_size, const NetworkConfig& config, int action_size);
 
   const Mlp<Scalar>& actor() const { return actor_; }
   const Mlp<Scalar>& critic() const { return critic_; }
-  Eigen::Index parameter_count() const { return critic_offset_ + critic_.shape().parameter_count(); }
+  Eigen::Index parameter_count() const override { return critic_offset_ + critic_.shape().parameter_count(); }
   Eigen::Index actor_count() const { return actor_.shape().parameter_count(); }  // mean net only
   Eigen::Index log_std_offset() const { return actor_count(); }
   int action_size() const { return action_size_; }
   Eigen::Index critic_offset() const { return critic_offset_; }
   // The policy's parameters: the mean net and log σ (what EWC regularizes by default).
-  Eigen::Index policy_count() const { return critic_offset_; }
+  Eigen::Index policy_count() const override { return critic_offset_; }
+  const ActorCritic<float>* actor_critic() const override;
   // network.distribution: tanh_gaussian (actions are tanh of the Gaussian's samples and mean).
   bool squashed() const { return squashed_; }
 

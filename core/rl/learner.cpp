@@ -21,7 +21,7 @@ LearnerStateNames learner_state_names(LearnerKind kind) {
            "alpha_adam_m", "alpha_adam_v", "replay_observations", "replay_actions", "replay_next_observations",
            "replay_rewards", "replay_terminals"},
           {"actor_adam_step", "critic_adam_step", "alpha_adam_step", "replay_seen", "replay_next", "task_steps"},
-          {"action", "minibatch", "noise"}};
+          {"action", "minibatch", "noise", "fisher"}};
 }
 
 namespace {

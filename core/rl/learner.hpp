@@ -10,9 +10,12 @@
 #include <string>
 #include <vector>
 
+#include "core/common/rng.hpp"
 #include "core/env/environment.hpp"
+#include "core/rl/policy_view.hpp"
 #include "core/rl/ppo_config.hpp"
 #include "core/rl/regularizer.hpp"
+#include "core/rl/rollout_buffer.hpp"
 
 namespace otec {
 
@@ -46,6 +49,13 @@ class Learner {
   virtual int observation_size() const = 0;
   virtual int action_size() const = 0;
   virtual const NetworkConfig& network_config() const = 0;
+  // What a continual-learning method sees of the networks, and the random stream its
+  // consolidation draws from (EWC's sampled actions), kept in the learner's state.
+  virtual const PolicyView& policy_view() const = 0;
+  virtual Rng& method_rng() = 0;
+  // PPO's last rollout, which the methods that sample a task take their columns from; null for a
+  // learner without rollouts (SAC).
+  virtual const RolloutBuffer* last_rollout() const { return nullptr; }
   // The flat vector the methods regularize and the evaluations act with.
   virtual Eigen::VectorXf& parameters() = 0;
   virtual const Eigen::VectorXf& parameters() const = 0;

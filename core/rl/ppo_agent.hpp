@@ -42,6 +42,9 @@ class PpoAgent final : public Learner {
 
   const ActorCritic<float>& network() const { return network_; }
   const NetworkConfig& network_config() const override { return network_config_; }
+  const PolicyView& policy_view() const override { return network_; }
+  Rng& method_rng() override { return fisher_rng_; }
+  const RolloutBuffer* last_rollout() const override { return &buffer_; }
   LearnerKind kind() const override { return LearnerKind::ppo; }
   int observation_size() const override { return static_cast<int>(network_.actor().shape().inputs()); }
   int action_size() const override { return network_.action_size(); }

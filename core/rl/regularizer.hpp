@@ -11,13 +11,14 @@
 
 #include "core/common/rng.hpp"
 #include "core/rl/actor_critic.hpp"
+#include "core/rl/policy_view.hpp"
 #include "core/rl/rollout_buffer.hpp"
 
 namespace otec {
 
 // What a method may look at when a task starts.
 struct TaskStart {
-  const ActorCritic<float>& network;
+  const PolicyView& network;          // the learner's networks (PPO's ActorCritic, SAC's SacNetwork)
   const Eigen::VectorXf& parameters;  // what the task's training starts from
   std::size_t task = 0;               // its position in the training order
   std::size_t tasks = 1;              // the training order's length
@@ -25,11 +26,11 @@ struct TaskStart {
 
 // What a method may look at when a task ends.
 struct TaskEnd {
-  const ActorCritic<float>& network;
+  const PolicyView& network;
   const Eigen::VectorXf& parameters;
-  const Eigen::MatrixXf& final_rollout_states;   // observations × n_steps of the task's last rollout
+  const Eigen::MatrixXf& final_rollout_states;   // observations × n_steps of PPO's last rollout (SAC: none)
   Rng& rng;                                      // for a ~ π(·|s) in the Fisher
-  const RolloutBuffer* final_rollout = nullptr;  // the whole last rollout, advantages included
+  const RolloutBuffer* final_rollout = nullptr;  // PPO's whole last rollout, advantages included
 };
 
 // One vector of a method's state (importance, anchor, running sums, memories), for checkpoints.

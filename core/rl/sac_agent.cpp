@@ -27,6 +27,7 @@ SacAgent::SacAgent(int observation_size, int action_size, const NetworkConfig& n
       action_rng_(seed, kActionStream),
       minibatch_rng_(seed, kMinibatchStream),
       noise_rng_(seed, kPolicyNoiseStream),
+      method_rng_(seed, kFisherStream),
       replay_(observation_size, action_size, sac.buffer_size, parse_replay_policy(sac.replay)),
       loss_(network_, sac.batch_size),
       batch_(observation_size, action_size, sac.batch_size),
@@ -76,6 +77,8 @@ void SacAgent::gradient_step(Regularizer* regularizer, SacUpdateStats& stats) {
   const SacLossTerms terms =
       loss_.evaluate(params_.data(), target_.data(), log_alpha_[0], minibatch,
                      {config_.gamma, config_.target_entropy * network_.action_size()}, grads_.data());
+  const bool observes_steps = regularizer != nullptr && regularizer->observes_steps();
+  if (observes_steps) task_grads_ = grads_;
   if (regularizer != nullptr) regularizer->add_gradient(params_, grads_);
   const Eigen::Index actor = network_.actor_count(), critics = target_.size();
   const float actor_norm = grads_.head(actor).norm(), critic_norm = grads_.tail(critics).norm();
@@ -90,6 +93,7 @@ void SacAgent::gradient_step(Regularizer* regularizer, SacUpdateStats& stats) {
   log_alpha_grad_[0] = static_cast<float>(terms.d_log_alpha);
   alpha_adam_.step(log_alpha_, log_alpha_grad_);
   if (regularizer != nullptr) regularizer->constrain(params_);
+  if (observes_steps) regularizer->after_step(task_grads_, params_);
   // target ← polyak·target + (1 − polyak)·critic, elementwise in float.
   const auto keep = static_cast<float>(config_.polyak), take = 1.0F - keep;
   target_ = keep * target_ + take * params_.tail(critics);
@@ -179,8 +183,10 @@ LearnerState SacAgent::state() const {
                 {"replay_seen", replay.seen},
                 {"replay_next", replay.next},
                 {"task_steps", task_steps_}};
-  s.generators = {
-      {"action", action_rng_.state()}, {"minibatch", minibatch_rng_.state()}, {"noise", noise_rng_.state()}};
+  s.generators = {{"action", action_rng_.state()},
+                  {"minibatch", minibatch_rng_.state()},
+                  {"noise", noise_rng_.state()},
+                  {"fisher", method_rng_.state()}};
   return s;
 }
 
@@ -205,7 +211,8 @@ void SacAgent::restore(const LearnerState& state) {
   replay_.restore(replay);
   if (!action_rng_.set_state(state_generator(state, "action")) ||
       !minibatch_rng_.set_state(state_generator(state, "minibatch")) ||
-      !noise_rng_.set_state(state_generator(state, "noise"))) {
+      !noise_rng_.set_state(state_generator(state, "noise")) ||
+      !method_rng_.set_state(state_generator(state, "fisher"))) {
     throw std::invalid_argument("damaged random-generator state");
   }
   target_ = target;

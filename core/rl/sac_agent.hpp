@@ -42,6 +42,8 @@ class SacAgent final : public Learner {
   int observation_size() const override { return network_.observation_size(); }
   int action_size() const override { return network_.action_size(); }
   const NetworkConfig& network_config() const override { return network_config_; }
+  const PolicyView& policy_view() const override { return network_; }
+  Rng& method_rng() override { return method_rng_; }
   Eigen::VectorXf& parameters() override { return params_; }
   const Eigen::VectorXf& parameters() const override { return params_; }
   Eigen::VectorXf& target_parameters() { return target_; }
@@ -91,9 +93,10 @@ class SacAgent final : public Learner {
   NetworkConfig network_config_;
   SacNetwork<float> network_;
   Eigen::VectorXf params_, target_, grads_;
+  Eigen::VectorXf task_grads_;                  // the losses' gradient alone, for a method that observes steps (SI)
   Eigen::VectorXf log_alpha_, log_alpha_grad_;  // one entry each
   Adam actor_adam_, critic_adam_, alpha_adam_;
-  Rng action_rng_, minibatch_rng_, noise_rng_;
+  Rng action_rng_, minibatch_rng_, noise_rng_, method_rng_;
   ReplayBuffer replay_;
   SacLoss<float> loss_;
   TransitionBatch batch_;

@@ -8,6 +8,7 @@
 
 #include "core/common/rng.hpp"
 #include "core/nn/mlp.hpp"
+#include "core/rl/policy_view.hpp"
 #include "core/rl/ppo_config.hpp"
 
 namespace otec {
@@ -15,7 +16,7 @@ namespace otec {
 constexpr double kSacLogStdMin = -20.0, kSacLogStdMax = 2.0;
 
 template <typename Scalar>
-class SacNetwork {
+class SacNetwork final : public PolicyView {
  public:
   SacNetwork(int observation_size, const NetworkConfig& config, int action_size);
 
@@ -27,7 +28,8 @@ class SacNetwork {
   Eigen::Index critic_count() const { return critic_.shape().parameter_count(); }  // one critic
   // Where critic k (0 or 1) starts in the flat vector; in the target vector it starts at k·critic_count().
   Eigen::Index critic_offset(int k) const { return actor_count() + k * critic_count(); }
-  Eigen::Index parameter_count() const { return actor_count() + 2 * critic_count(); }
+  Eigen::Index parameter_count() const override { return actor_count() + 2 * critic_count(); }
+  Eigen::Index policy_count() const override { return actor_count(); }  // the actor: μ and log σ
 
   // Glorot-uniform weights and zero biases (Keras's Dense defaults, which Continual World uses).
   void initialize(Scalar* params, Rng& rng) const;
