@@ -2,6 +2,7 @@
 // the real T1 regime, one thread. Reports env steps per second and achieved GFLOP/s.
 #include <benchmark/benchmark.h>
 
+#include "bench/paper_bench.hpp"
 #include "core/cl/ewc.hpp"
 #include "core/experiment/protocol.hpp"
 
@@ -12,32 +13,11 @@ constexpr int kActionSize = 3;  // the paper's plant: f, p, τ
 namespace {
 
 using namespace otec;
-
-const Config& paper_config() {
-  static const Config config = load_config(std::string(OTEC_SOURCE_DIR) + "/configs/paper.yaml");
-  return config;
-}
-
-const ExperimentData& paper_data() {
-  static const ExperimentData data = prepare_experiment(paper_config());
-  return data;
-}
-
-// FLOPs of one sample through an MLP: forward 2·Σ in·out; backward twice that (weights and inputs).
-double mlp_flops(const MlpShape& shape, bool with_backward) {
-  double forward = 0;
-  for (const auto& layer : shape.layers()) forward += 2.0 * static_cast<double>(layer.in * layer.out);
-  return with_backward ? 3.0 * forward : forward;
-}
+using namespace otec::bench;
 
 double update_flops_per_step(const PpoAgent& agent) {
   const auto& net = agent.network();
   return agent.config().n_epochs * (mlp_flops(net.actor().shape(), true) + mlp_flops(net.critic().shape(), true));
-}
-
-void report(benchmark::State& state, double steps, double flops) {
-  state.counters["env_steps/s"] = benchmark::Counter(steps, benchmark::Counter::kIsRate);
-  state.counters["GFLOP/s"] = benchmark::Counter(flops / 1e9, benchmark::Counter::kIsRate);
 }
 
 // One PPO update (10 epochs over a 256-step rollout) — the hot loop.

@@ -3,31 +3,16 @@
 // Reports env steps per second and achieved GFLOP/s.
 #include <benchmark/benchmark.h>
 
+#include "bench/paper_bench.hpp"
 #include "core/experiment/protocol.hpp"
 #include "core/rl/sac_agent.hpp"
 
 namespace {
 
 using namespace otec;
+using namespace otec::bench;
 
 constexpr int kActionSize = 3;  // the paper's plant: f, p, τ
-
-const Config& paper_config() {
-  static const Config config = load_config(std::string(OTEC_SOURCE_DIR) + "/configs/paper.yaml");
-  return config;
-}
-
-const ExperimentData& paper_data() {
-  static const ExperimentData data = prepare_experiment(paper_config());
-  return data;
-}
-
-// FLOPs of one sample through an MLP's forward pass: 2·Σ in·out.
-double forward_flops(const MlpShape& shape) {
-  double flops = 0;
-  for (const auto& layer : shape.layers()) flops += 2.0 * static_cast<double>(layer.in * layer.out);
-  return flops;
-}
 
 // One gradient step per sample: the actor forward on s and s′ and backward (weights and inputs:
 // two forwards' worth), so 4 forwards; the critics six forwards (Q₁, Q₂ on the stored and the
@@ -36,12 +21,7 @@ double forward_flops(const MlpShape& shape) {
 double gradient_step_flops(const SacAgent& agent) {
   const auto& net = agent.network();
   return static_cast<double>(agent.config().batch_size) *
-         (4.0 * forward_flops(net.actor().shape()) + 12.0 * forward_flops(net.critic().shape()));
-}
-
-void report(benchmark::State& state, double steps, double flops) {
-  state.counters["env_steps/s"] = benchmark::Counter(steps, benchmark::Counter::kIsRate);
-  state.counters["GFLOP/s"] = benchmark::Counter(flops / 1e9, benchmark::Counter::kIsRate);
+         (4.0 * mlp_flops(net.actor().shape(), false) + 12.0 * mlp_flops(net.critic().shape(), false));
 }
 
 // One gradient step on a minibatch of a filled buffer — the hot loop.

@@ -119,4 +119,16 @@ int LineProcess::finish() {
   return WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
 }
 
+void check_same_outputs(const std::filesystem::path& actual, const std::filesystem::path& expected) {
+  for (const char* file : kResultFiles) {
+    INFO(file);
+    CHECK(slurp(actual / file) == slurp(expected / file));
+  }
+  for (const char* file : kTrainingFiles) {
+    INFO(file);
+    REQUIRE(std::filesystem::exists(actual / file));
+    CHECK(slurp(actual / file) == slurp(expected / file));
+  }
+}
+
 }  // namespace otec::test

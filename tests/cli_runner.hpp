@@ -53,6 +53,10 @@ inline constexpr const char* kResultFiles[] = {
 // The committed results written before them lack it, so the byte tests of results/ leave it out.
 inline constexpr const char* kTrainingFiles[] = {"train_stats.csv"};
 
+// Every result file and training file of `expected` has the same bytes in `actual` (each
+// checked on its own, named in the failure).
+void check_same_outputs(const std::filesystem::path& actual, const std::filesystem::path& expected);
+
 // A whole file as bytes ("" if it cannot be read), and text split into lines.
 std::string slurp(const std::filesystem::path& path);
 std::vector<std::string> lines(const std::string& text);

@@ -120,15 +120,7 @@ TEST_CASE("every method survives interrupt → --resume with identical bytes, an
   const auto last = run_cli("-q train " + kSmoke + flags + " --out " + cut + " --resume");
   INFO(last.err);
   REQUIRE(last.status == 0);
-  for (const char* file : otec::test::kResultFiles) {
-    INFO(file);
-    CHECK(slurp(fs::path(cut) / file) == slurp(dir.path() / "whole" / file));
-  }
-  for (const char* file : otec::test::kTrainingFiles) {
-    INFO(file);
-    REQUIRE(fs::exists(fs::path(cut) / file));
-    CHECK(slurp(fs::path(cut) / file) == slurp(dir.path() / "whole" / file));
-  }
+  otec::test::check_same_outputs(cut, dir.path() / "whole");
 
   const auto ev = run_cli("-q eval --checkpoints " + cut + "/checkpoints --out " + dir.file("ev"));
   INFO(ev.err);
@@ -170,14 +162,7 @@ TEST_CASE("every learner resumes within a task (experiment.checkpoint_every) to 
   const auto last = run_cli("-q train " + kSmoke + flags + " --out " + cut + " --resume");
   INFO(last.err);
   REQUIRE(last.status == 0);
-  for (const char* file : otec::test::kResultFiles) {
-    INFO(file);
-    CHECK(slurp(fs::path(cut) / file) == slurp(dir.path() / "whole" / file));
-  }
-  for (const char* file : otec::test::kTrainingFiles) {
-    INFO(file);
-    CHECK(slurp(fs::path(cut) / file) == slurp(dir.path() / "whole" / file));
-  }
+  otec::test::check_same_outputs(cut, dir.path() / "whole");
 }
 
 TEST_CASE("single_task's row for task k is a fresh one-task run on T_k", "[cli][methods][single_task]") {

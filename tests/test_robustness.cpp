@@ -64,15 +64,7 @@ TEST_CASE("an interrupted sweep resumes to the bytes of an uninterrupted one", "
   const auto last = run_cli("-q train " + kSmoke + flags + " --out " + cut + " --resume");
   INFO(last.err);
   REQUIRE(last.status == 0);
-  for (const char* file : otec::test::kResultFiles) {
-    INFO(file);
-    CHECK(slurp(fs::path(cut) / file) == slurp(dir.path() / "whole" / file));
-  }
-  for (const char* file : otec::test::kTrainingFiles) {
-    INFO(file);
-    REQUIRE(fs::exists(fs::path(cut) / file));
-    CHECK(slurp(fs::path(cut) / file) == slurp(dir.path() / "whole" / file));
-  }
+  otec::test::check_same_outputs(cut, dir.path() / "whole");
   std::set<std::string> a, b;
   for (const auto& [name, bytes] : snapshot(dir.path() / "whole/checkpoints")) a.insert(name);
   for (const auto& [name, bytes] : snapshot(fs::path(cut) / "checkpoints")) b.insert(name);

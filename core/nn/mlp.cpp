@@ -154,15 +154,24 @@ void Mlp<Scalar>::backpropagate(const Scalar* params, const ConstMatrixRef& inpu
       gb += delta.rowwise().sum();
     }
     if (l == 0) break;
-    const ConstMap<Scalar> w(params + layer.weight_offset, layer.out, layer.in);
-    auto previous = ws.deltas[l - 1].leftCols(batch);
-    const auto a = ws.activations[l - 1].leftCols(batch);
-    if (shape_.activation() == Activation::relu) {
-      input_gradient(w, delta, previous, ws.gemm_scratch, &a);
-    } else {
-      input_gradient(w, delta, previous, ws.gemm_scratch, static_cast<const decltype(a)*>(nullptr));
-      previous.array() *= Scalar(1) - a.array().square();
-    }
+    delta_below(params, l, ws);
+  }
+}
+
+// ws.deltas[l − 1] from ws.deltas[l]: through layer l's weights and the activation below it.
+template <typename Scalar>
+void Mlp<Scalar>::delta_below(const Scalar* params, std::size_t l, MlpWorkspace<Scalar>& ws) const {
+  const Eigen::Index batch = ws.batch;
+  const DenseLayer& layer = shape_.layers()[l];
+  const ConstMap<Scalar> w(params + layer.weight_offset, layer.out, layer.in);
+  const auto delta = ws.deltas[l].leftCols(batch);
+  auto previous = ws.deltas[l - 1].leftCols(batch);
+  const auto a = ws.activations[l - 1].leftCols(batch);
+  if (shape_.activation() == Activation::relu) {
+    input_gradient(w, delta, previous, ws.gemm_scratch, &a);
+  } else {
+    input_gradient(w, delta, previous, ws.gemm_scratch, static_cast<const decltype(a)*>(nullptr));
+    previous.array() *= Scalar(1) - a.array().square();
   }
 }
 
@@ -187,27 +196,13 @@ void Mlp<Scalar>::backward_absolute(const Scalar* params, const ConstMatrixRef& 
 template <typename Scalar>
 void Mlp<Scalar>::backward_input(const Scalar* params, const ConstMatrixRef& d_output, MlpWorkspace<Scalar>& ws,
                                  Eigen::Ref<Matrix> d_input) const {
-  const Eigen::Index batch = ws.batch;
   const auto& layers = shape_.layers();
-  ws.deltas.back().leftCols(batch) = d_output;
-  for (std::size_t l = layers.size(); l-- > 0;) {
-    const DenseLayer& layer = layers[l];
-    const ConstMap<Scalar> w(params + layer.weight_offset, layer.out, layer.in);
-    const auto delta = ws.deltas[l].leftCols(batch);
-    if (l == 0) {
-      using Gate = decltype(delta);
-      input_gradient(w, delta, d_input, ws.gemm_scratch, static_cast<const Gate*>(nullptr));
-      break;
-    }
-    auto previous = ws.deltas[l - 1].leftCols(batch);
-    const auto a = ws.activations[l - 1].leftCols(batch);
-    if (shape_.activation() == Activation::relu) {
-      input_gradient(w, delta, previous, ws.gemm_scratch, &a);
-    } else {
-      input_gradient(w, delta, previous, ws.gemm_scratch, static_cast<const decltype(a)*>(nullptr));
-      previous.array() *= Scalar(1) - a.array().square();
-    }
-  }
+  ws.deltas.back().leftCols(ws.batch) = d_output;
+  for (std::size_t l = layers.size() - 1; l > 0; --l) delta_below(params, l, ws);
+  const DenseLayer& first = layers.front();
+  const ConstMap<Scalar> w(params + first.weight_offset, first.out, first.in);
+  const auto delta = ws.deltas.front().leftCols(ws.batch);
+  input_gradient(w, delta, d_input, ws.gemm_scratch, static_cast<const decltype(delta)*>(nullptr));
 }
 
 template <typename Scalar>

@@ -4,6 +4,7 @@
 // moments and EWC's Fisher/anchors are all plain vectors of the same length.
 // Batches are matrices of features × samples; forward and backward are GEMMs.
 #include <Eigen/Dense>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,20 @@ struct MlpWorkspace {
   Eigen::Index batch = 0;           // samples in the last forward
 };
 
+// A workspace kept between calls and grown to the widest batch asked for: the evaluations,
+// which run after every update on batches of every regime's length.
+template <typename Scalar>
+class GrowingWorkspace {
+ public:
+  MlpWorkspace<Scalar>& at_least(const MlpShape& shape, Eigen::Index batch) {
+    if (!workspace_ || workspace_->activations.front().cols() < batch) workspace_.emplace(shape, batch);
+    return *workspace_;
+  }
+
+ private:
+  std::optional<MlpWorkspace<Scalar>> workspace_;
+};
+
 template <typename Scalar>
 class Mlp {
  public:
@@ -96,6 +111,7 @@ class Mlp {
   template <PerSample What>
   void backpropagate(const Scalar* params, const ConstMatrixRef& input, const ConstMatrixRef& d_output,
                      MlpWorkspace<Scalar>& ws, Scalar* out, GradientWrite write = GradientWrite::add) const;
+  void delta_below(const Scalar* params, std::size_t l, MlpWorkspace<Scalar>& ws) const;
   MlpShape shape_;
 };
 

@@ -106,7 +106,7 @@ class PpoAgent final : public Learner {
   MlpWorkspace<float> step_actor_ws_, step_critic_ws_;  // batch of one, for rollouts
   // For deterministic_actions: kept between calls (the learning curve evaluates after every
   // rollout), grown to the widest batch asked for.
-  mutable std::optional<MlpWorkspace<float>> evaluation_ws_;
+  mutable GrowingWorkspace<float> evaluation_ws_;
   Eigen::MatrixXf step_obs_;
   // Minibatch gathered from the buffer.
   Eigen::MatrixXf mb_obs_, mb_actions_;

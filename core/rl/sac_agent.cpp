@@ -226,10 +226,8 @@ Eigen::MatrixXf SacAgent::deterministic_actions(const Eigen::Ref<const Eigen::Ma
 
 Eigen::MatrixXf SacAgent::deterministic_actions(const Eigen::Ref<const Eigen::MatrixXf>& observations,
                                                 const Eigen::VectorXf& parameters) const {
-  if (!evaluation_ws_ || evaluation_ws_->activations.front().cols() < observations.cols()) {
-    evaluation_ws_.emplace(network_.actor().shape(), observations.cols());
-  }
-  const auto out = network_.actor().forward(parameters.data(), observations, *evaluation_ws_);
+  MlpWorkspace<float>& ws = evaluation_ws_.at_least(network_.actor().shape(), observations.cols());
+  const auto out = network_.actor().forward(parameters.data(), observations, ws);
   return out.topRows(network_.action_size()).array().tanh().matrix();
 }
 

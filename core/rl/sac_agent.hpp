@@ -103,7 +103,7 @@ class SacAgent final : public Learner {
   Eigen::MatrixXf noise_, next_noise_;
   MlpWorkspace<float> step_ws_;  // batch of one, for acting
   Eigen::MatrixXf step_obs_;
-  mutable std::optional<MlpWorkspace<float>> evaluation_ws_;
+  mutable GrowingWorkspace<float> evaluation_ws_;
   const float* last_obs_ = nullptr;
   long task_steps_ = 0;
   SacUpdateStats last_update_;
