@@ -36,6 +36,8 @@ std::vector<std::string> learning_methods() {
 }
 const std::string kAllMethods = otec::join(learning_methods(), ",");
 const std::size_t kMethodCount = learning_methods().size();
+// SAC takes a gradient step per env step: on minibatches of 16 its runs here cost what PPO's do.
+const std::string kSmallSacMinibatch = " --set sac.batch_size=16";
 
 // The `method,lambda` prefixes of runs.csv's rows.
 std::set<std::string> run_labels(const fs::path& out) {
@@ -101,9 +103,9 @@ TEST_CASE("every method survives interrupt → --resume with identical bytes, an
           "[cli][methods][resume]") {
   TempDir dir;
   // All runs at once (one thread each), long enough to be stopped after their first task.
-  const std::string flags = " --methods " + kAllMethods + " --lambda 20 --seeds 3 --threads " +
-                            std::to_string(kMethodCount) +
-                            " --set experiment.timesteps_per_task=12000 --set network.hidden=[32,32]";
+  const std::string flags =
+      " --methods " + kAllMethods + " --lambda 20 --seeds 3 --threads " + std::to_string(kMethodCount) +
+      " --set experiment.timesteps_per_task=12000 --set network.hidden=[32,32]" + kSmallSacMinibatch;
   const auto whole = run_cli("-q train " + kSmoke + flags + " --out " + dir.file("whole"));
   INFO(whole.err);
   REQUIRE(whole.status == 0);
@@ -142,7 +144,7 @@ TEST_CASE("every learner resumes within a task (experiment.checkpoint_every) to 
   const std::string flags = " --methods " + kAllMethods + " --lambda 20 --seeds 3 --threads " +
                             std::to_string(kMethodCount) +
                             " --set experiment.timesteps_per_task=12000 --set network.hidden=[32,32]" +
-                            " --set experiment.checkpoint_every=2000";
+                            kSmallSacMinibatch + " --set experiment.checkpoint_every=2000";
   const auto whole = run_cli("-q train " + kSmoke + flags + " --out " + dir.file("whole"));
   INFO(whole.err);
   REQUIRE(whole.status == 0);
