@@ -22,12 +22,13 @@ add_dependencies(otec_tests otec_fsync_spy)
 # split by CMake and silently run nothing), so every registered test really runs.
 catch_discover_tests(otec_tests TEST_SPEC "~[long]~[learning]~[paper]" EXTRA_ARGS -w NoTests)
 # Learning-quality runs (seconds here, minutes under the sanitizers, which skip them: -LE learning).
-catch_discover_tests(otec_tests TEST_SPEC "[learning]~[long]" EXTRA_ARGS -w NoTests PROPERTIES LABELS learning)
+# COST: the tests of tens of seconds start first, so that -j 2 ends on short ones, not on one of them.
+catch_discover_tests(otec_tests TEST_SPEC "[learning]~[long]" EXTRA_ARGS -w NoTests PROPERTIES LABELS learning COST 50)
 catch_discover_tests(otec_tests TEST_SPEC "[long]" TEST_PREFIX "long:" EXTRA_ARGS -w NoTests PROPERTIES LABELS long)
 # The regenerated results against the committed results/ (label `paper`): byte for byte in
 # the reference build, statistically in any other (tests/committed_results.hpp). The sanitizer
 # build at -O1 skips them (-LE paper): minutes of training under ASan would test nothing new.
-catch_discover_tests(otec_tests TEST_SPEC "[paper]~[long]" EXTRA_ARGS -w NoTests PROPERTIES LABELS paper)
+catch_discover_tests(otec_tests TEST_SPEC "[paper]~[long]" EXTRA_ARGS -w NoTests PROPERTIES LABELS paper COST 100)
 if(NOT OTEC_REFERENCE_BUILD)
   message(STATUS "otec-crl: ${OTEC_NOT_REFERENCE_BECAUSE}: the tests compare results/ statistically")
 endif()
@@ -47,7 +48,7 @@ endif()
 # (label `slurm`); exit 77, shown by ctest as skipped, when Slurm is not installed.
 add_test(NAME slurm:sweep_on_a_real_cluster
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/test_slurm_sweep.sh $<TARGET_FILE:otec-crl>)
-set_tests_properties(slurm:sweep_on_a_real_cluster PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 900)
+set_tests_properties(slurm:sweep_on_a_real_cluster PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 900 COST 100)
 
 # The Python module (label python): its unit tests and scripts/python_parity.py, run with the
 # build tree's package on PYTHONPATH. Without the module both report why and count as skipped.

@@ -143,8 +143,8 @@ TEST_CASE("every learner resumes within a task (experiment.checkpoint_every) to 
   TempDir dir;
   const std::string flags = " --methods " + kAllMethods + " --lambda 20 --seeds 3 --threads " +
                             std::to_string(kMethodCount) +
-                            " --set experiment.timesteps_per_task=12000 --set network.hidden=[32,32]" +
-                            kSmallSacMinibatch + " --set experiment.checkpoint_every=2000";
+                            " --set experiment.timesteps_per_task=6000 --set network.hidden=[32,32]" +
+                            kSmallSacMinibatch + " --set experiment.checkpoint_every=1500";
   const auto whole = run_cli("-q train " + kSmoke + flags + " --out " + dir.file("whole"));
   INFO(whole.err);
   REQUIRE(whole.status == 0);
@@ -159,7 +159,7 @@ TEST_CASE("every learner resumes within a task (experiment.checkpoint_every) to 
   // The interrupted command moved its checkpoints, the one within the task too, to OUT/checkpoints.
   const otec::Checkpoint within =
       otec::read_checkpoint(fs::path(cut) / "checkpoints/sac_l0_s3" / otec::kWithinTaskCheckpointName);
-  CHECK(within.task_steps >= 2000);
+  CHECK(within.task_steps >= 1500);
   CHECK(within.learner == otec::LearnerKind::sac);
   const auto last = run_cli("-q train " + kSmoke + flags + " --out " + cut + " --resume");
   INFO(last.err);

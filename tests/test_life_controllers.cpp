@@ -207,7 +207,7 @@ TEST_CASE("life: the bytes do not depend on the thread count (PPO and SAC), and 
   const std::string small =
       " --set experiment.timesteps_per_task=2048 --set \"experiment.methods=[ppo, ppo_ewc, sac]\" "
       "--set \"experiment.seeds=[42, 43]\" --set \"life.controllers=[design_schedule]\" "
-      "--set life.cycles=1";
+      "--set life.cycles=1 --set sac.batch_size=16";
   const CliResult one = run_cli("life " + config + " --out " + (dir / "one").string() + " --threads 1" + small);
   REQUIRE(one.status == 0);
   const CliResult two = run_cli("life " + config + " --out " + (dir / "two").string() + " --threads 2" + small);

@@ -122,8 +122,8 @@ TEST_CASE("SAC's env steps and gradient steps do not allocate", "[rl][sac][perfo
   CHECK(allocations == 0);
 }
 
-TEST_CASE("SAC reaches 0.9 x the oracle on the paper's T1 with 10000 steps (seed 42)", "[rl][sac][learning]") {
-  const Config config = load_config(kSource + "/configs/paper.yaml", {"experiment.timesteps_per_task=10000"});
+TEST_CASE("SAC reaches 0.9 x the oracle on the paper's T1 with 8000 steps (seed 42)", "[rl][sac][learning]") {
+  const Config config = load_config(kSource + "/configs/paper.yaml", {"experiment.timesteps_per_task=8000"});
   const ExperimentData data = prepare_experiment(config);
   const RunResult run = run_protocol(config, data, {"sac", 0, 42}, {0}, nullptr, {});
   REQUIRE(run.complete());
@@ -131,10 +131,10 @@ TEST_CASE("SAC reaches 0.9 x the oracle on the paper's T1 with 10000 steps (seed
   CHECK(run.rewards[0][0] >= 0.9 * data.oracle_eval[0]);
 }
 
-TEST_CASE("SAC runs the open-cycle plant at 90 % of its optimum with 10000 steps (seed 42)", "[rl][sac][learning]") {
+TEST_CASE("SAC runs the open-cycle plant at 90 % of its optimum with 7000 steps (seed 42)", "[rl][sac][learning]") {
   // γ = 0 as configs/open_cycle.yaml gives PPO: each sample is scored alone.
   const Config config =
-      load_config(kSource + "/configs/open_cycle.yaml", {"experiment.timesteps_per_task=10000", "sac.gamma=0"});
+      load_config(kSource + "/configs/open_cycle.yaml", {"experiment.timesteps_per_task=7000", "sac.gamma=0"});
   const ExperimentData data = prepare_experiment(config);
   const RunResult run = run_protocol(config, data, {"sac", 0, 42}, {0}, nullptr, {});
   REQUIRE(run.complete());
