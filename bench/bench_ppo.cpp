@@ -81,14 +81,14 @@ void BM_SecondTask(benchmark::State& state) {
   for (auto _ : state) {
     state.PauseTiming();
     PpoAgent agent = first;
-    Ewc regularizer = ewc;
+    Ewc hooks = ewc;
     OtecEnv env(paper_data().train[1], config.env);
     state.ResumeTiming();
     long done = 0;
-    agent.train_task(env, config.experiment.timesteps_per_task, with_ewc ? &regularizer : nullptr,
+    agent.train_task(env, config.experiment.timesteps_per_task, with_ewc ? &hooks : nullptr,
                      [&done](long n) { done = n; });
     if (with_ewc)
-      regularizer.end_task({agent.network(), agent.parameters(), agent.buffer().observations, agent.fisher_rng()});
+      hooks.end_task({agent.network(), agent.parameters(), agent.buffer().observations, agent.fisher_rng()});
     steps += static_cast<double>(done);
   }
   state.SetLabel(with_ewc ? "ppo_ewc" : "ppo");
@@ -157,8 +157,8 @@ void BM_ProtocolRun(benchmark::State& state) {
   const RunSpec spec{"ppo_ewc", 5000.0, 42};
   double steps = 0;
   for (auto _ : state) {
-    Ewc regularizer(spec.lambda, config.ewc);
-    const RunResult run = run_protocol(config, data, spec, tasks, &regularizer, {});
+    Ewc hooks(spec.lambda, config.ewc);
+    const RunResult run = run_protocol(config, data, spec, tasks, &hooks, {});
     if (!run.complete()) state.SkipWithError(run.error.c_str());
     steps += static_cast<double>(run.run_steps);
   }

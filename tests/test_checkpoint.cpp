@@ -24,7 +24,7 @@ TEST_CASE("checkpoint write → read → evaluate is identical", "[experiment][c
     rewards.push_back(t.rewards);
   };
   const RunSpec spec{"ppo_ewc", 300, 5};
-  const auto ewc = make_regularizer(spec, config);
+  const auto ewc = make_method_hooks(spec, config);
   run_protocol(config, data, spec, {0, 1, 2}, ewc.get(), observer);
   REQUIRE(written.size() == 3);
   CheckpointWriter writer(dir.path());

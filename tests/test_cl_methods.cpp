@@ -14,6 +14,8 @@
 #include "core/cl/si.hpp"
 #include "core/experiment/method_table.hpp"
 #include "core/experiment/sweep.hpp"
+#include "core/rl/sac_agent.hpp"
+#include "tests/agem_check.hpp"
 
 namespace {
 constexpr int kActionSize = 3;  // the paper's plant: f, p, τ
@@ -38,10 +40,12 @@ std::vector<std::string> methods_where(Keep keep) {
 std::vector<std::string> methods_with_strength() {
   return methods_where([](const MethodInfo& m) { return m.strength != nullptr; });
 }
-// The methods that anchor parameters: every method with a strength but behaviour cloning,
-// which anchors the actor's outputs instead (its own test is below).
+// The methods on PPO that anchor parameters: every one with a strength but behaviour cloning,
+// which anchors the actor's outputs instead (its own test is below); SAC's hold against SAC's
+// own drift in tests/test_sac_agent.cpp.
 std::vector<std::string> parameter_anchoring_methods() {
-  return methods_where([](const MethodInfo& m) { return m.strength != nullptr && m.name != "ppo_bc"; });
+  return methods_where(
+      [](const MethodInfo& m) { return m.strength != nullptr && m.section != "bc" && m.learner == LearnerKind::ppo; });
 }
 
 struct TinyNet {
@@ -204,9 +208,9 @@ TEST_CASE("every method with a strength gives its learner's results bit for bit 
   RunObserver keep;
   keep.task_done = [&](const TaskSnapshot& s) { params = s.agent.parameters(); };
   const RunSpec spec{method, 0.0, 7};
-  const auto regularizer = make_regularizer(spec, config);
-  REQUIRE(regularizer != nullptr);
-  const RunResult run = run_protocol(config, data, spec, tasks, regularizer.get(), keep);
+  const auto hooks = make_method_hooks(spec, config);
+  REQUIRE(hooks != nullptr);
+  const RunResult run = run_protocol(config, data, spec, tasks, hooks.get(), keep);
   CHECK(run.rewards == plain.rewards);
   CHECK(run.curve.size() == plain.curve.size());
   REQUIRE(params.size() == baseline_params.size());
@@ -227,11 +231,11 @@ TEST_CASE("with a huge λ every penalty method holds its important parameters at
     RunObserver observer;
     observer.task_done = [&after](const TaskSnapshot& s) { after.push_back(s.agent.parameters()); };
     const RunSpec spec{method, lambda, 11};
-    const auto regularizer = make_regularizer(spec, config);
+    const auto hooks = make_method_hooks(spec, config);
     const PpoAgent fresh(4, kActionSize, config.network, config.ppo, 11);
     initial = fresh.parameters();
-    run_protocol(config, data, spec, {0, 3}, regularizer.get(), observer);
-    const auto* quadratic = dynamic_cast<const QuadraticPenalty*>(regularizer.get());
+    run_protocol(config, data, spec, {0, 3}, hooks.get(), observer);
+    const auto* quadratic = dynamic_cast<const QuadraticPenalty*>(hooks.get());
     const bool to_init = method == "ppo_l2_init";
     const Eigen::VectorXf moved = to_init ? Eigen::VectorXf(after[0] - initial) : Eigen::VectorXf(after[1] - after[0]);
     Eigen::VectorXf weight = Eigen::VectorXf::Ones(policy);
@@ -267,7 +271,7 @@ TEST_CASE("SI's state survives state() and restore(), and an unknown method is a
   CHECK(copy.penalty(t.params) == si.penalty(t.params));
 
   CHECK_THROWS_WITH(method_info("ppo_foo"), Catch::Contains("unknown method 'ppo_foo'"));
-  CHECK_THROWS_WITH(make_regularizer({"ppo_foo", 1.0, 1}, Config{}), Catch::Contains("unknown method 'ppo_foo'"));
+  CHECK_THROWS_WITH(make_method_hooks({"ppo_foo", 1.0, 1}, Config{}), Catch::Contains("unknown method 'ppo_foo'"));
 }
 
 TEST_CASE("every method's table entry builds what its kind needs, and its state survives a checkpoint's round trip",
@@ -281,12 +285,12 @@ TEST_CASE("every method's table entry builds what its kind needs, and its state 
   CHECK((method.kind == MethodKind::controller) == (method.controller != nullptr));
   if (method.strength != nullptr) {
     CHECK(method_strength(config, method.name) == method.strength(config));
-    CHECK(method.regularizer != nullptr);  // a strength of nothing would be silently plain PPO
+    CHECK(method.hooks != nullptr);  // a strength of nothing would be silently plain PPO
   }
-  if (method.kind != MethodKind::learner) CHECK(method.regularizer == nullptr);
-  const auto regularizer = make_regularizer({method.name, 1.0, 3}, config);
-  CHECK((regularizer != nullptr) == (method.regularizer != nullptr));
-  if (!regularizer) return;
+  if (method.kind != MethodKind::learner) CHECK(method.hooks == nullptr);
+  const auto hooks = make_method_hooks({method.name, 1.0, 3}, config);
+  CHECK((hooks != nullptr) == (method.hooks != nullptr));
+  if (!hooks) return;
   // Two tasks, so every method has consolidated once and holds importance, anchors or memories.
   const ExperimentData data = prepare_experiment(config);
   const RunSpec spec{method.name, 1.0, 3};
@@ -297,12 +301,12 @@ TEST_CASE("every method's table entry builds what its kind needs, and its state 
   RunObserver observer;
   observer.task_done = [&](const TaskSnapshot& s) {
     moved = s.agent.parameters() * 1.01F;
-    state = s.regularizer->state();
-    penalty = s.regularizer->penalty(moved);
+    state = s.hooks->state();
+    penalty = s.hooks->penalty(moved);
   };
-  run_protocol(config, data, spec, {0, 1}, regularizer.get(), observer);
+  run_protocol(config, data, spec, {0, 1}, hooks.get(), observer);
   CHECK_FALSE(state.empty());
-  const auto copy = make_regularizer(spec, config);
+  const auto copy = make_method_hooks(spec, config);
   copy->restore(state);
   const std::vector<NamedVector> again = copy->state();
   REQUIRE(again.size() == state.size());
@@ -310,8 +314,11 @@ TEST_CASE("every method's table entry builds what its kind needs, and its state 
     CHECK(again[i].name == state[i].name);
     CHECK(again[i].values == state[i].values);
   }
-  const ActorCritic<float> net(4, config.network, kActionSize);
-  copy->resume({net, moved});  // as a resumed run does
+  const ActorCritic<float> ppo_net(4, config.network, kActionSize);
+  SacAgent sac(4, kActionSize, config.network, config.sac, 3);
+  const bool on_sac = method.learner == LearnerKind::sac;
+  const PolicyView& net = on_sac ? sac.policy_view() : ppo_net;
+  copy->resume({net, moved, 1, 2, on_sac ? sac.transition_loss() : nullptr});  // as a resumed run does
   CHECK(copy->penalty(moved) == penalty);
 }
 
@@ -426,18 +433,9 @@ TEST_CASE("A-GEM inside PPO: the projected gradient agrees with its memory's ref
       {agent.network(), agent.parameters(), agent.buffer().observations, agent.fisher_rng(), &agent.buffer()});
   CHECK(agem.memory().size() == std::min<Eigen::Index>(config.agem.memory_per_task, config.ppo.n_steps));
   agem.start_task({agent.network(), agent.parameters()});
-  Rng rng(8);
-  int projected = 0;
-  for (int trial = 0; trial < 20; ++trial) {
-    Eigen::VectorXf g(agent.parameters().size());
-    for (Eigen::Index i = 0; i < g.size(); ++i) g[i] = static_cast<float>(rng.normal());
-    const Eigen::VectorXf original = g;
-    agem.add_gradient(agent.parameters(), g);
-    const Eigen::VectorXf& ref = agem.reference_gradient();
-    CHECK(ref.tail(g.size() - agent.network().policy_count()).isZero());  // the actor's loss alone
-    CHECK(g.cast<double>().dot(ref.cast<double>()) >= -1e-5 * ref.norm() * original.norm());
-    projected += g == original ? 0 : 1;
-  }
+  const int projected = test::projected_gradients(agem, agent.parameters(), 20, [&](const Eigen::VectorXf& ref) {
+    CHECK(ref.tail(ref.size() - agent.network().policy_count()).isZero());  // the actor's loss alone
+  });
   CHECK(projected > 0);  // random gradients point against g_ref about half the time
   CHECK(projected < 20);
 }
@@ -448,12 +446,12 @@ TEST_CASE("with a huge λ behaviour cloning keeps the actor's outputs on remembe
   // Mean squared distance of μ and log σ from what the memory holds, after the second task.
   auto distance = [&](double lambda) {
     const RunSpec spec{"ppo_bc", lambda, 11};
-    const auto regularizer = make_regularizer(spec, config);
+    const auto hooks = make_method_hooks(spec, config);
     Eigen::VectorXf last;
     RunObserver observer;
     observer.task_done = [&last](const TaskSnapshot& s) { last = s.agent.parameters(); };
-    run_protocol(config, data, spec, {0, 3}, regularizer.get(), observer);
-    const auto& bc = dynamic_cast<const BehaviourCloning&>(*regularizer);
+    run_protocol(config, data, spec, {0, 3}, hooks.get(), observer);
+    const auto& bc = dynamic_cast<const BehaviourCloning&>(*hooks);
     const ActorCritic<float> net(4, config.network, kActionSize);
     // Only the first task's memory counts: the second's was stored after training on it.
     const Eigen::MatrixXf first = bc.memory().data().leftCols(bc.memory().size() / 2);

@@ -144,8 +144,8 @@ TEST_CASE("with λ = 1e7 the actor stays at θ* through a later task, while PPO 
     RunObserver observer;
     observer.task_done = [&after](const TaskSnapshot& t) { after.push_back(t.agent.parameters()); };
     const RunSpec spec{method, lambda, 11};
-    const auto regularizer = make_regularizer(spec, config);
-    run_protocol(config, data, spec, {0, 3}, regularizer.get(), observer);
+    const auto hooks = make_method_hooks(spec, config);
+    run_protocol(config, data, spec, {0, 3}, hooks.get(), observer);
     const ActorCritic<float> net(4, config.network, kActionSize);
     return (after[1] - after[0]).head(net.policy_count()).cwiseAbs().maxCoeff();
   };

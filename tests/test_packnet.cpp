@@ -4,7 +4,9 @@
 
 #include "core/cl/packnet.hpp"
 #include "core/experiment/method_table.hpp"
+#include "core/experiment/protocol.hpp"
 #include "core/experiment/sweep.hpp"
+#include "core/rl/sac_network.hpp"
 
 namespace {
 constexpr int kActionSize = 3;  // the paper's plant: f, p, τ
@@ -16,15 +18,21 @@ namespace {
 
 const std::string kSmoke = std::string(OTEC_SOURCE_DIR) + "/configs/smoke.yaml";
 
+// A four-task run of PackNet on PPO or SAC (its schedule shrunk to the run's steps).
 struct PackedRun {
-  Config config = load_config(kSmoke, {"experiment.timesteps_per_task=256", "packnet.retrain_fraction=0.25"});
+  Config config =
+      load_config(kSmoke, {"experiment.timesteps_per_task=256", "packnet.retrain_fraction=0.25", "sac.start_steps=20",
+                           "sac.update_after=10", "sac.update_every=8", "sac.batch_size=8"});
   ExperimentData data = prepare_experiment(config);
   std::vector<Eigen::VectorXf> parameters;  // after each task
-  std::unique_ptr<Regularizer> method;
+  std::unique_ptr<MethodHooks> method;
   RunResult result;
-  PackedRun() {
-    const RunSpec spec{"ppo_packnet", 0, 7};
-    method = make_regularizer(spec, config);
+  MlpShape actor{1, {}, 1, Activation::tanh};  // the learner's actor: the weights PackNet shares out
+  explicit PackedRun(const std::string& name) {
+    const std::unique_ptr<Learner> learner = make_learner(method_info(name).learner, 4, kActionSize, config, 7);
+    actor = visit_network(learner->policy_view(), [](const auto& n) { return n.actor().shape(); });
+    const RunSpec spec{name, 0, 7};
+    method = make_method_hooks(spec, config);
     RunObserver observer;
     observer.task_done = [this](const TaskSnapshot& s) { parameters.push_back(s.agent.parameters()); };
     result = run_protocol(config, data, spec, {0, 1, 2, 3}, method.get(), observer);
@@ -35,11 +43,11 @@ struct PackedRun {
 }  // namespace
 
 TEST_CASE("PackNet's masks are disjoint and share the actor's weights out task by task", "[cl][packnet]") {
-  const PackedRun run;
+  const PackedRun run("ppo_packnet");
   REQUIRE(run.result.status == RunStatus::complete);
   const Eigen::VectorXf& owner = run.packnet().owner();
   const ActorCritic<float> net(4, run.config.network, kActionSize);
-  for (const DenseLayer& layer : net.actor().shape().layers()) {
+  for (const DenseLayer& layer : run.actor.layers()) {
     std::vector<long> kept(5, 0);
     for (Eigen::Index i = 0; i < layer.out * layer.in; ++i) {
       const float o = owner[layer.weight_offset + i];
@@ -62,16 +70,18 @@ TEST_CASE("PackNet's masks are disjoint and share the actor's weights out task b
   CHECK(owner.tail(owner.size() - net.critic_offset()).isZero());
 }
 
-TEST_CASE("PackNet keeps each task's weights bit-identical and its mask reproduces R[k][k]", "[cl][packnet]") {
-  const PackedRun run;
+TEST_CASE("PackNet keeps each task's weights bit-identical and its mask reproduces R[k][k], on PPO and SAC",
+          "[cl][packnet]") {
+  const std::string method = GENERATE(as<std::string>{}, "ppo_packnet", "sac_packnet");
+  INFO(method);
+  const PackedRun run(method);
   REQUIRE(run.result.status == RunStatus::complete);
   const Eigen::VectorXf& owner = run.packnet().owner();
   const Eigen::VectorXf& last = run.parameters.back();
-  const ActorCritic<float> net(4, run.config.network, kActionSize);
   for (std::size_t t = 0; t < 3; ++t) {
     INFO("after task " << t + 1);
     Eigen::Index frozen = 0, zero = 0;
-    for (const DenseLayer& layer : net.actor().shape().layers()) {
+    for (const DenseLayer& layer : run.actor.layers()) {
       for (Eigen::Index i = layer.weight_offset; i < layer.weight_offset + layer.out * layer.in; ++i) {
         if (owner[i] <= static_cast<float>(t + 1)) {
           ++frozen;
@@ -93,7 +103,7 @@ TEST_CASE("PackNet keeps each task's weights bit-identical and its mask reproduc
   }
   // The mask of task 1 zeroes every weight the later tasks kept.
   const Eigen::VectorXf first = run.packnet().task_parameters(0, last);
-  for (const DenseLayer& layer : net.actor().shape().layers()) {
+  for (const DenseLayer& layer : run.actor.layers()) {
     for (Eigen::Index i = layer.weight_offset; i < layer.weight_offset + layer.out * layer.in; ++i) {
       CHECK(first[i] == (owner[i] == 1 ? last[i] : 0.0F));
     }

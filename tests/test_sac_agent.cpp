@@ -5,9 +5,13 @@
 #include <cmath>
 #include <cstring>
 
+#include "core/cl/agem_sac.hpp"
+#include "core/cl/ewc.hpp"
+#include "core/cl/quadratic_penalty.hpp"
 #include "core/experiment/method_table.hpp"
 #include "core/experiment/protocol.hpp"
 #include "core/rl/sac_agent.hpp"
+#include "tests/agem_check.hpp"
 #include "tests/malloc_counter.hpp"
 
 using namespace otec;
@@ -155,7 +159,7 @@ TEST_CASE("on SAC, L2 holds the actor at its anchor and leaves the critics free 
     RunObserver observer;
     observer.task_done = [&after](const TaskSnapshot& s) { after.push_back(s.agent.parameters()); };
     const RunSpec spec{method, lambda, 3};
-    const auto method_hooks = make_regularizer(spec, c);
+    const auto method_hooks = make_method_hooks(spec, c);
     const RunResult run = run_protocol(c, data, spec, {0, 1}, method_hooks.get(), observer);
     REQUIRE(run.complete());
     REQUIRE(after.size() == 2);
@@ -170,4 +174,97 @@ TEST_CASE("on SAC, L2 holds the actor at its anchor and leaves the critics free 
   CHECK(held_actor < 0.2 * free_actor);
   CHECK(critics > 0.5 * free_critics);  // Continual World's default: the actor alone
   CHECK(held_critics < 0.2 * free_critics);
+}
+
+TEST_CASE("on SAC, every penalty method holds the actor's important parameters at its anchor", "[rl][sac][cl]") {
+  const Config config = small_sac_config();
+  const ExperimentData data = prepare_experiment(config);
+  const SacNetwork<float> net(4, config.network, kActionSize);
+  const Eigen::Index actor = net.actor_count();
+  // Max |θ − θ*| over the actor's parameters whose penalty curvature λ·Ω is at least 10⁴ (SI's Ω
+  // on a run this short is small in absolute terms), over the second task (L2-init: over both,
+  // against θ₀); and how many such parameters there are.
+  const auto drift = [&](const std::string& method, double lambda) {
+    std::vector<Eigen::VectorXf> after;
+    // The importance the second task trains under: what the first task's end consolidated.
+    Eigen::VectorXf weight = Eigen::VectorXf::Ones(actor);
+    RunObserver observer;
+    observer.task_done = [&](const TaskSnapshot& s) {
+      after.push_back(s.agent.parameters());
+      if (after.size() > 1) return;
+      if (const auto* quadratic = dynamic_cast<const QuadraticPenalty*>(s.hooks)) {
+        weight = quadratic->importance().head(actor);
+      } else if (const auto* ewc = dynamic_cast<const Ewc*>(s.hooks)) {
+        weight = ewc->anchors().front().fisher.head(actor);
+      }
+    };
+    const RunSpec spec{method, lambda, 3};
+    const auto hooks = make_method_hooks(spec, config);
+    const RunResult run = run_protocol(config, data, spec, {0, 1}, hooks.get(), observer);
+    REQUIRE(run.complete());
+    const SacAgent fresh(4, kActionSize, config.network, config.sac, 3);
+    const Eigen::VectorXf moved =
+        method == "sac_l2_init" ? Eigen::VectorXf(after[1] - fresh.parameters()) : Eigen::VectorXf(after[1] - after[0]);
+    float worst = 0.0F;
+    int held = 0;
+    for (Eigen::Index i = 0; i < actor; ++i) {
+      if (lambda == 0.0 || lambda * weight[i] >= 1e4) {
+        worst = std::max(worst, std::abs(moved[i]));
+        ++held;
+      }
+    }
+    return std::pair{worst, held};
+  };
+  std::vector<std::string> methods;
+  for (const MethodInfo& m : known_methods()) {
+    if (m.learner == LearnerKind::sac && m.strength != nullptr && m.section != "bc") methods.push_back(m.name);
+  }
+  const std::string method = GENERATE_COPY(from_range(methods));
+  const auto [free, all] = drift("sac", 0.0);
+  const auto [held, count] = drift(method, 1e9);
+  INFO(method << ": max |θ − θ*| over " << count << " of " << all << " actor parameters " << held << ", SAC " << free);
+  CHECK(free > 0.0F);
+  CHECK(count >= all / 10);
+  CHECK(held < 0.2F * free);
+}
+
+TEST_CASE("A-GEM on SAC: its reference is SAC's loss gradient on remembered transitions, g projected against it",
+          "[rl][sac][cl][agem]") {
+  const Config config = small_sac_config();
+  const ExperimentData data = prepare_experiment(config);
+  SacAgent agent(4, kActionSize, config.network, config.sac, 5);
+  SacAgem agem(config.agem, config.sac.batch_size, 5);
+  OtecEnv env(data.train[0], config.env);
+  agem.start_task({agent.policy_view(), agent.parameters(), 0, 2, agent.transition_loss()});
+  agent.train_task(env, 60, &agem, nullptr);
+  static const Eigen::MatrixXf kNoStates;
+  agem.end_task({agent.policy_view(), agent.parameters(), kNoStates, agent.method_rng(), nullptr, &agent.replay()});
+  CHECK(agem.memory().size() == config.agem.memory_per_task);
+  CHECK(agem.memory().data().rows() == 2 * 4 + kActionSize + 2);  // s, a, r, s′, terminal
+  agem.start_task({agent.policy_view(), agent.parameters(), 1, 2, agent.transition_loss()});
+  const int projected = test::projected_gradients(agem, agent.parameters(), 20, [&](const Eigen::VectorXf& ref) {
+    // Continual World's: the actor's and both critics' gradients.
+    CHECK(ref.head(agent.network().actor_count()).norm() > 0.0F);
+    CHECK(ref.tail(2 * agent.network().critic_count()).norm() > 0.0F);
+  });
+  CHECK(projected > 0);  // random gradients point against g_ref about half the time
+  CHECK(projected < 20);
+
+  // The reference is SAC's own L_Q + L_π gradient: the same loss on the same transitions and noise.
+  Rng rng(8);
+  Rng noise_before = agent.noise_rng();
+  TransitionBatch batch(4, kActionSize, 3);
+  agent.replay().sample(rng, batch);
+  Eigen::VectorXf via_agent = Eigen::VectorXf::Zero(agent.parameters().size());
+  agent.gradient(agent.parameters(), batch, via_agent);
+  Eigen::MatrixXf noise(kActionSize, 3), next_noise(kActionSize, 3);
+  for (Eigen::Index i = 0; i < noise.size(); ++i) noise.data()[i] = static_cast<float>(noise_before.normal());
+  for (Eigen::Index i = 0; i < next_noise.size(); ++i) next_noise.data()[i] = static_cast<float>(noise_before.normal());
+  SacLoss<float> loss(agent.network(), 3);
+  Eigen::VectorXf direct = Eigen::VectorXf::Zero(agent.parameters().size());
+  loss.evaluate(
+      agent.parameters().data(), agent.target_parameters().data(), agent.log_alpha(),
+      {batch.observations, batch.actions, batch.rewards, batch.next_observations, batch.terminals, noise, next_noise},
+      {config.sac.gamma, config.sac.target_entropy * kActionSize}, direct.data());
+  CHECK(same_bytes(via_agent, direct));
 }

@@ -110,10 +110,10 @@ TEST_CASE("EWC and MAS estimate importance on the whole task's sample, not its f
   Mas mas(1.0, MasConfig{}, TaskSample(TaskSampleMode::reservoir, 64, 4));
   Rng rng(1);
   const RolloutBuffer early = constant_rollout(-1.0F, 32), late = constant_rollout(2.0F, 32);
-  for (Regularizer* method : std::initializer_list<Regularizer*>{&ewc, &mas}) {
+  for (MethodHooks* method : std::initializer_list<MethodHooks*>{&ewc, &mas}) {
     method->start_task({s.net, s.params});
-    method->observe_rollout(early);
-    method->observe_rollout(late);
+    method->after_update({early.size(), &early});
+    method->after_update({late.size(), &late});
     method->end_task({s.net, s.params, late.observations, rng, &late});
   }
   // Both rollouts fit the reservoir, so the sample is exactly their 64 columns.
@@ -182,7 +182,7 @@ namespace {
 
 // Records what PPO hands a method: the gradient add_gradient receives (PPO's own), to which it
 // adds a large term as a penalty would, and the gradient after_step receives.
-class GradientSpy final : public Regularizer {
+class GradientSpy final : public MethodHooks {
  public:
   double penalty(const Eigen::Ref<const Eigen::VectorXf>& /*parameters*/) const override { return 0.0; }
   void add_gradient(const Eigen::Ref<const Eigen::VectorXf>& /*parameters*/,

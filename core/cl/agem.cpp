@@ -48,8 +48,9 @@ Eigen::MatrixXf transitions(const RolloutBuffer& r) {
 
 }  // namespace
 
-void Agem::observe_rollout(const RolloutBuffer& rollout) {
-  if (sample_.mode() == TaskSampleMode::reservoir) sample_.offer(transitions(rollout));
+void Agem::after_update(const UpdateSeen& update) {
+  if (update.rollout != nullptr && sample_.mode() == TaskSampleMode::reservoir)
+    sample_.offer(transitions(*update.rollout));
 }
 
 void Agem::resume(const TaskStart& task) {

@@ -13,9 +13,9 @@
 #include "core/cl/method_configs.hpp"
 #include "core/cl/replay_memory.hpp"
 #include "core/cl/task_sample.hpp"
+#include "core/rl/method_hooks.hpp"
 #include "core/rl/ppo_config.hpp"
 #include "core/rl/ppo_loss.hpp"
-#include "core/rl/regularizer.hpp"
 
 namespace otec {
 
@@ -26,7 +26,7 @@ inline constexpr double kAgemMaxLogRatio = 20.0;
 // The projection itself: g unchanged when g·g_ref ≥ 0, else its component against g_ref removed.
 void agem_project(Eigen::Ref<Eigen::VectorXf> gradient, const Eigen::Ref<const Eigen::VectorXf>& reference);
 
-class Agem final : public Regularizer {
+class Agem final : public MethodHooks {
  public:
   Agem(const AgemConfig& config, const PpoConfig& ppo, std::uint64_t seed,
        TaskSampleMode sampling = TaskSampleMode::final_rollout);
@@ -35,7 +35,7 @@ class Agem final : public Regularizer {
   void add_gradient(const Eigen::Ref<const Eigen::VectorXf>& parameters, Eigen::Ref<Eigen::VectorXf> gradient) override;
   void start_task(const TaskStart& task) override;
   void resume(const TaskStart& task) override;
-  void observe_rollout(const RolloutBuffer& rollout) override;
+  void after_update(const UpdateSeen& update) override;
   void end_task(const TaskEnd& task) override;
   std::vector<NamedVector> state() const override;
   void restore(const std::vector<NamedVector>& state) override;

@@ -1,5 +1,6 @@
 #include "core/cl/behaviour_cloning.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/common/errors.hpp"
@@ -24,12 +25,14 @@ void BehaviourCloning::start_task(const TaskStart& task) {
 
 void BehaviourCloning::resume(const TaskStart& task) {
   if (network_ == nullptr) {
-    network_ = &ppo_network(task.network, "behaviour cloning");
-    workspace_.emplace(network_->actor().shape(), batch_);
-    // Per remembered sample, beside the state: μ* and log σ*.
-    minibatch_ =
-        Eigen::MatrixXf::Zero(network_->actor().shape().inputs() + 2 * Eigen::Index{network_->action_size()}, batch_);
-    d_mean_ = Eigen::MatrixXf::Zero(network_->action_size(), batch_);
+    network_ = &task.network;
+    visit_network(task.network, [this](const auto& network) {
+      workspace_.emplace(network.actor().shape(), batch_);
+      // Per remembered sample, beside the state: μ* and log σ*.
+      minibatch_ =
+          Eigen::MatrixXf::Zero(network.actor().shape().inputs() + 2 * Eigen::Index{network.action_size()}, batch_);
+      d_output_ = Eigen::MatrixXf::Zero(network.actor().shape().outputs(), batch_);
+    });
   }
 }
 
@@ -99,11 +102,55 @@ double behaviour_cloning_loss(const ActorCritic<float>& network, const float* pa
   return loss;
 }
 
+double behaviour_cloning_loss(const SacNetwork<float>& network, const float* parameters,
+                              const Eigen::Ref<const Eigen::MatrixXf>& samples, double lambda, CloningLoss loss_kind,
+                              MlpWorkspace<float>& ws, Eigen::MatrixXf& d_output, float* gradient) {
+  const Eigen::Index n = samples.cols();
+  const Eigen::Index actions = network.action_size();
+  const Eigen::Index obs = samples.rows() - 2 * actions;
+  const auto states = samples.topRows(obs);
+  const SacGaussian g = sac_gaussian(network, parameters, states, ws);
+  const double scale = lambda / static_cast<double>(n);
+  double total = 0.0;
+  for (Eigen::Index b = 0; b < n; ++b) {
+    for (Eigen::Index d = 0; d < actions; ++d) {
+      const double gap = static_cast<double>(g.mean(d, b)) - samples(obs + d, b);
+      const double log_sigma = g.log_std(d, b), target_log_sigma = samples(obs + actions + d, b);
+      double d_mu = 0.0, d_log_sigma = 0.0;
+      if (loss_kind == CloningLoss::kl) {
+        // KL(N(μ*, σ*²) ‖ N(μ, σ²)) with σ the actor's at the state.
+        const double inverse_variance = std::exp(-2.0 * log_sigma);
+        const double spread = std::exp(2.0 * target_log_sigma) + gap * gap;
+        total += log_sigma - target_log_sigma + 0.5 * spread * inverse_variance - 0.5;
+        d_mu = scale * gap * inverse_variance;
+        d_log_sigma = scale * (1.0 - spread * inverse_variance);
+      } else {
+        total += gap * gap + (log_sigma - target_log_sigma) * (log_sigma - target_log_sigma);
+        d_mu = 2.0 * scale * gap;
+        d_log_sigma = 2.0 * scale * (log_sigma - target_log_sigma);
+      }
+      d_output(d, b) = static_cast<float>(d_mu);
+      d_output(actions + d, b) = g.inside(d, b) * static_cast<float>(d_log_sigma);
+    }
+  }
+  if (gradient != nullptr) network.actor().backward(parameters, states, d_output.leftCols(n), ws, gradient);
+  return scale * total;
+}
+
+double BehaviourCloning::loss(const float* parameters, const Eigen::Ref<const Eigen::MatrixXf>& samples,
+                              MlpWorkspace<float>& ws, Eigen::MatrixXf& d_output, float* gradient) const {
+  return visit_network(*network_, [&](const auto& network) {
+    return behaviour_cloning_loss(network, parameters, samples, lambda_, loss_, ws, d_output, gradient);
+  });
+}
+
 double BehaviourCloning::penalty(const Eigen::Ref<const Eigen::VectorXf>& parameters) const {
   if (memory_.empty() || network_ == nullptr) return 0.0;
-  MlpWorkspace<float> ws(network_->actor().shape(), memory_.size());
-  Eigen::MatrixXf d_mean(network_->action_size(), memory_.size());
-  return behaviour_cloning_loss(*network_, parameters.data(), memory_.data(), lambda_, loss_, ws, d_mean, nullptr);
+  return visit_network(*network_, [&](const auto& network) {
+    MlpWorkspace<float> ws(network.actor().shape(), memory_.size());
+    Eigen::MatrixXf d_output(network.actor().shape().outputs(), memory_.size());
+    return behaviour_cloning_loss(network, parameters.data(), memory_.data(), lambda_, loss_, ws, d_output, nullptr);
+  });
 }
 
 void BehaviourCloning::add_gradient(const Eigen::Ref<const Eigen::VectorXf>& parameters,
@@ -111,21 +158,35 @@ void BehaviourCloning::add_gradient(const Eigen::Ref<const Eigen::VectorXf>& par
   // λ = 0 (or nothing remembered yet) adds nothing and draws nothing: PPO bit for bit.
   if (lambda_ == 0.0 || memory_.empty()) return;
   memory_.draw(batch_, minibatch_);
-  behaviour_cloning_loss(*network_, parameters.data(), minibatch_, lambda_, loss_, *workspace_, d_mean_,
-                         gradient.data());
+  loss(parameters.data(), minibatch_, *workspace_, d_output_, gradient.data());
 }
 
-void BehaviourCloning::end_task(const TaskEnd& task) {
+Eigen::MatrixXf BehaviourCloning::task_memory(const ActorCritic<float>& network, const TaskEnd& task) const {
   const Eigen::MatrixXf states = sample_.columns(task.final_rollout_states);
   const Eigen::Index observations = states.rows();
-  const ActorCritic<float>& network = ppo_network(task.network, "behaviour cloning");
   MlpWorkspace<float> ws(network.actor().shape(), states.cols());
   const Eigen::Index actions = network.action_size();
   Eigen::MatrixXf samples(observations + 2 * actions, states.cols());
   samples.topRows(observations) = states;
   samples.middleRows(observations, actions) = network.actor().forward(task.parameters.data(), states, ws);
   samples.bottomRows(actions).colwise() = task.parameters.segment(network.log_std_offset(), actions);
-  memory_.append(samples, config_.memory_per_task);
+  return samples;
+}
+
+Eigen::MatrixXf BehaviourCloning::task_memory(const SacNetwork<float>& network, const TaskEnd& task) const {
+  if (task.replay == nullptr) throw RunError("behaviour cloning on SAC: the task ended without a replay buffer");
+  const TransitionBatch drawn = replay_sample(*task.replay, config_.memory_per_task, task.rng);
+  const Eigen::Index observations = drawn.observations.rows(), n = drawn.observations.cols();
+  MlpWorkspace<float> ws(network.actor().shape(), std::max<Eigen::Index>(n, 1));
+  const SacGaussian g = sac_gaussian(network, task.parameters.data(), drawn.observations, ws);
+  Eigen::MatrixXf samples(observations + 2 * Eigen::Index{network.action_size()}, n);
+  samples << drawn.observations, g.mean, g.log_std;
+  return samples;
+}
+
+void BehaviourCloning::end_task(const TaskEnd& task) {
+  memory_.append(visit_network(task.network, [&](const auto& network) { return task_memory(network, task); }),
+                 config_.memory_per_task);
   sample_.clear();
 }
 

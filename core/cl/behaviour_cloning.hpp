@@ -6,6 +6,8 @@
 //   mse: λ · mean_b (‖μ_θ(s_b) − μ*_b‖² + ‖log σ − log σ*_b‖²), or
 //   kl:  λ · mean_b KL(π*_b ‖ π_θ) = λ · mean_b Σ_d [log σ_d − log σ*_bd + (σ*_bd² + (μ*_bd − μ_d)²)/(2σ_d²) − ½],
 // μ*, log σ* the outputs when s_b's task ended: one extra forward and backward of the actor.
+// On SAC (ClonEx-SAC's cloning of the actor) the states are drawn from the replay buffer at the
+// task's end, log σ is the actor's output at each state, and each SAC minibatch is joined by one.
 #include <Eigen/Dense>
 #include <cstdint>
 #include <optional>
@@ -13,20 +15,24 @@
 #include "core/cl/method_configs.hpp"
 #include "core/cl/replay_memory.hpp"
 #include "core/cl/task_sample.hpp"
-#include "core/rl/regularizer.hpp"
+#include "core/rl/method_hooks.hpp"
+#include "core/rl/sac_network.hpp"
 
 namespace otec {
 
 enum class CloningLoss { mse, kl };
 
 // The loss above over the columns of `samples` (the state, then μ*, then log σ*), with its
-// gradient added to `gradient` when that is not null. `ws` and `d_mean` (actions × at least
-// samples.cols()) are the caller's buffers.
+// gradient added to `gradient` when that is not null. `ws` and `d_output` (the actor's outputs ×
+// at least samples.cols()) are the caller's buffers.
 double behaviour_cloning_loss(const ActorCritic<float>& network, const float* parameters,
                               const Eigen::Ref<const Eigen::MatrixXf>& samples, double lambda, CloningLoss loss,
-                              MlpWorkspace<float>& ws, Eigen::MatrixXf& d_mean, float* gradient);
+                              MlpWorkspace<float>& ws, Eigen::MatrixXf& d_output, float* gradient);
+double behaviour_cloning_loss(const SacNetwork<float>& network, const float* parameters,
+                              const Eigen::Ref<const Eigen::MatrixXf>& samples, double lambda, CloningLoss loss,
+                              MlpWorkspace<float>& ws, Eigen::MatrixXf& d_output, float* gradient);
 
-class BehaviourCloning final : public Regularizer {
+class BehaviourCloning final : public MethodHooks {
  public:
   BehaviourCloning(double lambda, const BcConfig& config, std::uint64_t seed, Eigen::Index batch_size,
                    TaskSampleMode sampling = TaskSampleMode::final_rollout);
@@ -36,7 +42,9 @@ class BehaviourCloning final : public Regularizer {
   void add_gradient(const Eigen::Ref<const Eigen::VectorXf>& parameters, Eigen::Ref<Eigen::VectorXf> gradient) override;
   void start_task(const TaskStart& task) override;
   void resume(const TaskStart& task) override;
-  void observe_rollout(const RolloutBuffer& rollout) override { sample_.offer(rollout.observations); }
+  void after_update(const UpdateSeen& update) override {
+    if (update.rollout != nullptr) sample_.offer(update.rollout->observations);
+  }
   void end_task(const TaskEnd& task) override;
   std::vector<NamedVector> state() const override;
   void restore(const std::vector<NamedVector>& state) override;
@@ -52,10 +60,16 @@ class BehaviourCloning final : public Regularizer {
   CloningLoss loss_;
   Eigen::Index batch_;
   TaskSample sample_;
-  const ActorCritic<float>* network_ = nullptr;
+  // The columns the memory keeps of a task: states, then the actor's outputs at them.
+  Eigen::MatrixXf task_memory(const ActorCritic<float>& network, const TaskEnd& task) const;
+  Eigen::MatrixXf task_memory(const SacNetwork<float>& network, const TaskEnd& task) const;
+  double loss(const float* parameters, const Eigen::Ref<const Eigen::MatrixXf>& samples, MlpWorkspace<float>& ws,
+              Eigen::MatrixXf& d_output, float* gradient) const;
+
+  const PolicyView* network_ = nullptr;
   ReplayMemory memory_;
   std::optional<MlpWorkspace<float>> workspace_;
-  Eigen::MatrixXf minibatch_, d_mean_;
+  Eigen::MatrixXf minibatch_, d_output_;
 };
 
 }  // namespace otec

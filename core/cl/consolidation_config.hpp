@@ -1,5 +1,5 @@
 #pragma once
-// `cl`: when a regularizer consolidates and how strongly (docs/experiments.md). At known task
+// `cl`: when a method consolidates and how strongly (docs/experiments.md). At known task
 // boundaries (the paper's protocol), when a change detector on the observed SST fires, or
 // every fixed number of env steps; at the configured strength, or scaled by how far the
 // regime moved.

@@ -1,5 +1,5 @@
 #pragma once
-// When a run's regularizer consolidates and at what strength (docs/experiments.md, `cl`): at the known
+// When a run's method consolidates and at what strength (docs/experiments.md, `cl`): at the known
 // task ends, when the Page–Hinkley test on the served samples' raw SST fires (at the end of
 // that rollout: PPO updates per rollout), or every `consolidate_every` env steps; at λ, or at
 // λ·W1/mean W1 (`lambda_schedule: shift`), W1 the Wasserstein distance between the ΔT̂ of the
@@ -18,7 +18,7 @@
 namespace otec {
 
 struct ConsolidationEvent {
-  long step = 0;         // env steps of the run when the regularizer consolidated (a rollout's end)
+  long step = 0;         // env steps of the run when the method consolidated (a rollout's end)
   std::size_t task = 0;  // the task (position in training order) being trained then
   long detected = -1;    // the env step at which the detector fired; −1: not a detection
   double w1 = std::numeric_limits<double>::quiet_NaN();  // the distance behind the strength that follows

@@ -78,6 +78,74 @@ Eigen::VectorXf analytic_fisher(const ActorCritic<float>& network, const Eigen::
   return fisher;
 }
 
+namespace {
+
+// Each critic's importance (∂Q_k(s, a)/∂φ_k)² summed over the transitions.
+void add_sac_critic_importance(const SacNetwork<float>& network, const float* params, const TransitionBatch& sample,
+                               Eigen::VectorXf& fisher) {
+  const Eigen::MatrixXf inputs = critic_inputs(sample.observations, sample.actions);
+  const Eigen::MatrixXf ones = Eigen::MatrixXf::Ones(1, inputs.cols());
+  MlpWorkspace<float> ws(network.critic().shape(), inputs.cols());
+  for (int k = 0; k < 2; ++k) {
+    const float* critic = params + network.critic_offset(k);
+    network.critic().forward(critic, inputs, ws);
+    network.critic().backward_squared(critic, inputs, ones, ws, fisher.data() + network.critic_offset(k));
+  }
+}
+
+}  // namespace
+
+Eigen::VectorXf diagonal_fisher(const SacNetwork<float>& network, const Eigen::VectorXf& parameters,
+                                const TransitionBatch& sample, Rng& rng, bool include_critic) {
+  const Eigen::Index n = sample.observations.cols();
+  Eigen::VectorXf fisher = Eigen::VectorXf::Zero(parameters.size());
+  if (n == 0) return fisher;
+  MlpWorkspace<float> ws(network.actor().shape(), n);
+  const SacGaussian g = sac_gaussian(network, parameters.data(), sample.observations, ws);
+  // For u = μ + σε: ∂ log N(u; μ, σ)/∂μ = ε/σ and ∂/∂log σ = ε² − 1; tanh's Jacobian term does
+  // not depend on θ once u is drawn.
+  const int actions = network.action_size();
+  Eigen::MatrixXf d_out(2 * actions, n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    for (int d = 0; d < actions; ++d) {
+      const auto eps = static_cast<float>(rng.normal());
+      d_out(d, i) = eps * std::exp(-g.log_std(d, i));
+      d_out(actions + d, i) = g.inside(d, i) * (eps * eps - 1.0F);
+    }
+  }
+  network.actor().backward_squared(parameters.data(), sample.observations, d_out, ws, fisher.data());
+  if (include_critic) add_sac_critic_importance(network, parameters.data(), sample, fisher);
+  fisher /= static_cast<float>(n);
+  return fisher;
+}
+
+Eigen::VectorXf analytic_fisher(const SacNetwork<float>& network, const Eigen::VectorXf& parameters,
+                                const TransitionBatch& sample, bool include_critic) {
+  const Eigen::Index n = sample.observations.cols();
+  Eigen::VectorXf fisher = Eigen::VectorXf::Zero(parameters.size());
+  if (n == 0) return fisher;
+  const float* params = parameters.data();
+  MlpWorkspace<float> ws(network.actor().shape(), n);
+  const SacGaussian g = sac_gaussian(network, params, sample.observations, ws);
+  // One backward per output row (the forward's activations stay in the workspace): the
+  // Gaussian's Fisher in (μ_d, log σ_d) is diag(1/σ_d², 2), so the cross terms vanish.
+  const int actions = network.action_size();
+  Eigen::VectorXf log_std_part = Eigen::VectorXf::Zero(network.actor_count());
+  Eigen::MatrixXf d_out(2 * actions, n);
+  for (int d = 0; d < actions; ++d) {
+    d_out.setZero();
+    d_out.row(d) = (-g.log_std.row(d)).array().exp().matrix();
+    network.actor().backward_squared(params, sample.observations, d_out, ws, fisher.data());
+    d_out.setZero();
+    d_out.row(actions + d) = g.inside.row(d);
+    network.actor().backward_squared(params, sample.observations, d_out, ws, log_std_part.data());
+  }
+  fisher.head(network.actor_count()) += 2.0F * log_std_part;
+  if (include_critic) add_sac_critic_importance(network, params, sample, fisher);
+  fisher /= static_cast<float>(n);
+  return fisher;
+}
+
 Ewc::Ewc(double lambda, const EwcConfig& config, TaskSample sample)
     : lambda_(lambda),
       config_(config),
@@ -152,11 +220,21 @@ void Ewc::consolidate(const Eigen::VectorXf& task_fisher, const Eigen::VectorXf&
   a.parameters = parameters;  // θ* ← parameters after the latest task
 }
 
-void Ewc::end_task(const TaskEnd& task) {
+Eigen::VectorXf Ewc::task_fisher(const ActorCritic<float>& network, const TaskEnd& task) const {
   const Eigen::MatrixXf states = sample_.columns(task.final_rollout_states);
-  const ActorCritic<float>& network = ppo_network(task.network, "EWC");
-  consolidate(analytic_ ? analytic_fisher(network, task.parameters, states, config_.regularize_critic)
-                        : diagonal_fisher(network, task.parameters, states, task.rng, config_.regularize_critic),
+  return analytic_ ? analytic_fisher(network, task.parameters, states, config_.regularize_critic)
+                   : diagonal_fisher(network, task.parameters, states, task.rng, config_.regularize_critic);
+}
+
+Eigen::VectorXf Ewc::task_fisher(const SacNetwork<float>& network, const TaskEnd& task) const {
+  if (task.replay == nullptr) throw RunError("EWC on SAC: the task ended without a replay buffer");
+  const TransitionBatch sample = replay_sample(*task.replay, sample_.capacity(), task.rng);
+  return analytic_ ? analytic_fisher(network, task.parameters, sample, config_.regularize_critic)
+                   : diagonal_fisher(network, task.parameters, sample, task.rng, config_.regularize_critic);
+}
+
+void Ewc::end_task(const TaskEnd& task) {
+  consolidate(visit_network(task.network, [&](const auto& network) { return task_fisher(network, task); }),
               task.parameters);
   sample_.clear();
 }

@@ -5,6 +5,7 @@
 
 #include "core/cl/quadratic_penalty.hpp"
 #include "core/common/errors.hpp"
+#include "core/rl/sac_network.hpp"
 
 namespace otec {
 
@@ -12,10 +13,12 @@ PackNet::PackNet(const PackNetConfig& config, long steps_per_task)
     : config_(config),
       prune_at_(static_cast<long>(std::floor(static_cast<double>(steps_per_task) * (1.0 - config.retrain_fraction)))) {}
 
-void PackNet::layout(const ActorCritic<float>& network, Eigen::Index size) {
+void PackNet::layout(const PolicyView& network, Eigen::Index size) {
   if (owner_.size() != size) owner_ = Eigen::VectorXf::Zero(size);
   if (!weights_.empty()) return;
-  for (const DenseLayer& layer : network.actor().shape().layers()) {
+  // PPO's mean net or SAC's actor (μ and log σ): at the flat vector's start on both learners.
+  const MlpShape& actor = visit_network(network, [](const auto& n) -> const MlpShape& { return n.actor().shape(); });
+  for (const DenseLayer& layer : actor.layers()) {
     for (Eigen::Index i = 0; i < layer.out * layer.in; ++i) weights_.push_back(layer.weight_offset + i);
     for (Eigen::Index i = 0; i < layer.out; ++i) biases_.push_back(layer.bias_offset + i);
     layer_ends_.push_back(weights_.size());
@@ -38,7 +41,7 @@ void PackNet::hold(const Eigen::Ref<const Eigen::VectorXf>& parameters) {
 }
 
 void PackNet::start_task(const TaskStart& task) {
-  layout(ppo_network(task.network, "PackNet"), task.parameters.size());
+  layout(task.network, task.parameters.size());
   if (static_cast<std::size_t>(slot_) != task.task) {
     throw RunError("PackNet: task " + std::to_string(task.task + 1) + " starts after " + std::to_string(slot_) +
                    " tasks were packed");
@@ -50,7 +53,7 @@ void PackNet::start_task(const TaskStart& task) {
 }
 
 void PackNet::resume(const TaskStart& task) {
-  layout(ppo_network(task.network, "PackNet"), task.parameters.size());
+  layout(task.network, task.parameters.size());
   slots_ = task.tasks;
   hold(task.parameters);
 }
@@ -60,8 +63,8 @@ void PackNet::add_gradient(const Eigen::Ref<const Eigen::VectorXf>& /*parameters
   for (Eigen::Index i : held_) gradient[i] = 0.0F;
 }
 
-void PackNet::observe_rollout(const RolloutBuffer& rollout) {
-  steps_ += rollout.size();
+void PackNet::after_update(const UpdateSeen& update) {
+  steps_ += update.env_steps;
   if (!pruned_ && steps_ >= prune_at_) prune_pending_ = true;
 }
 

@@ -14,11 +14,11 @@
 #include <vector>
 
 #include "core/cl/method_configs.hpp"
-#include "core/rl/regularizer.hpp"
+#include "core/rl/method_hooks.hpp"
 
 namespace otec {
 
-class PackNet final : public Regularizer {
+class PackNet final : public MethodHooks {
  public:
   // `steps_per_task`: the env steps each task trains (whole rollouts).
   PackNet(const PackNetConfig& config, long steps_per_task);
@@ -27,7 +27,7 @@ class PackNet final : public Regularizer {
   void add_gradient(const Eigen::Ref<const Eigen::VectorXf>& parameters, Eigen::Ref<Eigen::VectorXf> gradient) override;
   void start_task(const TaskStart& task) override;
   void resume(const TaskStart& task) override;
-  void observe_rollout(const RolloutBuffer& rollout) override;
+  void after_update(const UpdateSeen& update) override;
   void constrain(Eigen::VectorXf& parameters) override;
   void end_task(const TaskEnd& task) override;
   bool task_aware() const override { return true; }
@@ -39,7 +39,7 @@ class PackNet final : public Regularizer {
   const Eigen::VectorXf& owner() const { return owner_; }
 
  private:
-  void layout(const ActorCritic<float>& network, Eigen::Index size);
+  void layout(const PolicyView& network, Eigen::Index size);
   // Which entries are held, and at what, for the phase that starts now.
   void hold(const Eigen::Ref<const Eigen::VectorXf>& parameters);
   void prune(Eigen::VectorXf& parameters);

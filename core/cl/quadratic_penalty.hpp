@@ -5,7 +5,7 @@
 #include <Eigen/Dense>
 #include <vector>
 
-#include "core/rl/regularizer.hpp"
+#include "core/rl/method_hooks.hpp"
 
 namespace otec {
 
@@ -13,7 +13,7 @@ namespace otec {
 // whole vector with the critic.
 Eigen::Index regularized_count(const PolicyView& network, bool regularize_critic);
 
-class QuadraticPenalty : public Regularizer {
+class QuadraticPenalty : public MethodHooks {
  public:
   explicit QuadraticPenalty(double lambda) : lambda_(lambda) {}
 

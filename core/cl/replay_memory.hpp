@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "core/rl/regularizer.hpp"
+#include "core/rl/method_hooks.hpp"
 
 namespace otec {
 

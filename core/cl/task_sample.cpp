@@ -14,6 +14,12 @@ TaskSampleMode parse_task_sample_mode(const std::string& name) {
   throw InputError("cl.task_sample: '" + name + "' is not reservoir or final_rollout");
 }
 
+TransitionBatch replay_sample(const ReplayBuffer& replay, Eigen::Index count, Rng& rng) {
+  TransitionBatch batch(replay.observation_size(), replay.action_size(), replay.size() > 0 ? count : 0);
+  if (replay.size() > 0) replay.sample(rng, batch);
+  return batch;
+}
+
 TaskSample::TaskSample(TaskSampleMode mode, Eigen::Index capacity, std::uint64_t seed)
     : mode_(mode), capacity_(capacity), seed_(seed) {}
 

@@ -12,12 +12,17 @@
 #include <vector>
 
 #include "core/common/rng.hpp"
-#include "core/rl/regularizer.hpp"
+#include "core/rl/method_hooks.hpp"
 
 namespace otec {
 
 enum class TaskSampleMode { reservoir, final_rollout };
 TaskSampleMode parse_task_sample_mode(const std::string& name);
+
+// SAC's task sample: `count` transitions drawn uniformly with replacement from its replay
+// buffer at the task's end, as Continual World's methods take theirs (sac.replay `reset`: the
+// task's transitions; `keep` and `reservoir`: those of every task so far). Empty if the buffer is.
+TransitionBatch replay_sample(const ReplayBuffer& replay, Eigen::Index count, Rng& rng);
 
 class TaskSample {
  public:
@@ -39,6 +44,7 @@ class TaskSample {
   }
 
   TaskSampleMode mode() const { return mode_; }
+  Eigen::Index capacity() const { return capacity_; }
   long seen() const { return seen_; }
 
   // For checkpoints: <name>_sample_layout = [rows, segments started, columns seen] and, while a

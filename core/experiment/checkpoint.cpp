@@ -62,7 +62,7 @@ Checkpoint make_checkpoint(const TaskSnapshot& t, const ExperimentData& data, co
   c.network = t.agent.network_config();
   c.parameters = t.agent.parameters();
   c.learner_state = t.agent.state();
-  if (t.regularizer != nullptr) c.method_state = t.regularizer->state();
+  if (t.hooks != nullptr) c.method_state = t.hooks->state();
   for (const auto& regime : data.regimes) {
     c.regime_names.push_back(regime.config.name);
     c.standardization.push_back(regime.standardization);
@@ -219,7 +219,7 @@ void read_learner_state(const Reader& in, Checkpoint& c) {
     c.learner_state.generators.emplace_back(name, in.text("rng_" + name));
 }
 
-// The regularizer's state() vectors: EWC's pairs (ewc_fisher, ewc_anchor) as the rows of the two
+// The method hooks' state() vectors: EWC's pairs (ewc_fisher, ewc_anchor) as the rows of the two
 // matrices `fisher` and `anchor` (anchor × parameter, present and empty for every other
 // method), every other vector as `cl_<name>`, on the parameter axis when it has that length.
 void write_method_state(Writer& nc, const Checkpoint& c) {
@@ -533,7 +533,7 @@ ResumePoint resume_point(const Checkpoint& c, const RunSpec& spec, const std::ve
   point.history.tasks = tasks;
   point.protocol_state = c.protocol_state;
   point.task_steps = c.task_steps;
-  point.restore = [c, origin](Learner& agent, Regularizer* regularizer) {
+  point.restore = [c, origin](Learner& agent, MethodHooks* hooks) {
     if (agent.kind() != c.learner || agent.parameters().size() != c.parameters.size()) {
       throw InputError(origin + ": checkpoint network does not match the config's");
     }
@@ -543,7 +543,7 @@ ResumePoint resume_point(const Checkpoint& c, const RunSpec& spec, const std::ve
     } catch (const std::invalid_argument& e) {
       throw InputError(origin + ": " + e.what());
     }
-    if (regularizer != nullptr) regularizer->restore(c.method_state);
+    if (hooks != nullptr) hooks->restore(c.method_state);
   };
   return point;
 }

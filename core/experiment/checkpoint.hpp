@@ -34,7 +34,7 @@ struct Checkpoint {
   // The learner's state() (PPO: Adam's moments and step, three random streams; SAC: the targets,
   // log α, three Adams, the replay buffer, the task's step count, three streams).
   LearnerState learner_state;
-  // The regularizer's state(): EWC's (fisher, anchor) pairs, the other methods' importance,
+  // The method hooks' state(): EWC's (fisher, anchor) pairs, the other methods' importance,
   // anchor, SI's ω, memories...
   std::vector<NamedVector> method_state;
   std::vector<std::string> regime_names;
@@ -81,7 +81,7 @@ void write_checkpoint(const std::filesystem::path& path, const Checkpoint& check
 Checkpoint read_checkpoint(const std::filesystem::path& path);
 
 // The point a run resumes from: its results so far, and a restore of the agent (parameters,
-// Adam, random streams) and of the regularizer's state. Throws InputError if the checkpoint does not
+// Adam, random streams) and of the method hooks' state. Throws InputError if the checkpoint does not
 // belong to `spec` trained on `tasks` (regime indices of `data`).
 ResumePoint resume_point(const Checkpoint& checkpoint, const RunSpec& spec, const std::vector<std::size_t>& tasks,
                          const ExperimentData& data, const std::string& origin);

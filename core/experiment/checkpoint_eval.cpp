@@ -73,13 +73,13 @@ std::vector<double> evaluate_checkpoint(const Checkpoint& checkpoint, const Conf
   }
   agent.parameters() = checkpoint.parameters;
   // A task-aware method (PackNet) evaluates each regime with its task's parameters, from its state.
-  std::unique_ptr<Regularizer> method =
-      make_regularizer({checkpoint.method, checkpoint.lambda, checkpoint.seed}, config);
+  std::unique_ptr<MethodHooks> method =
+      make_method_hooks({checkpoint.method, checkpoint.lambda, checkpoint.seed}, config);
   std::vector<std::size_t> tasks;
   if (method != nullptr && method->task_aware()) {
     method->restore(checkpoint.method_state);
     for (const std::string& name : checkpoint.task_order) tasks.push_back(data.index_of(name));
-    method->resume({agent.policy_view(), agent.parameters(), tasks.size(), tasks.size()});
+    method->resume({agent.policy_view(), agent.parameters(), tasks.size(), tasks.size(), agent.transition_loss()});
   } else {
     method.reset();
   }

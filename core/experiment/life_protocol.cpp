@@ -8,8 +8,8 @@
 #include "core/control/life_controllers.hpp"
 #include "core/experiment/life_setup.hpp"
 #include "core/experiment/method_table.hpp"
+#include "core/rl/method_hooks.hpp"
 #include "core/rl/ppo_agent.hpp"
-#include "core/rl/regularizer.hpp"
 
 namespace otec {
 
@@ -319,14 +319,14 @@ std::vector<LifeTaskRow> life_task_table(const Config& config, const LifeData& d
 namespace {
 
 // A learner's or reference's run through the life: one agent (single_task: one per position),
-// the method's regularizer and its consolidation schedule, the evaluations after each position.
+// the method's hooks and its consolidation schedule, the evaluations after each position.
 class LearnerRun {
  public:
-  LearnerRun(const Config& config, const LifeData& data, const RunSpec& spec, Regularizer* regularizer,
+  LearnerRun(const Config& config, const LifeData& data, const RunSpec& spec, MethodHooks* hooks,
              const LifeObserver& observer)
       : config_(config),
         data_(data),
-        regularizer_(regularizer),
+        hooks_(hooks),
         observer_(observer),
         seed_(static_cast<std::uint64_t>(spec.seed)),
         seas_(evaluation_seas(config, data, seed_)),
@@ -348,7 +348,7 @@ class LearnerRun {
         cursors_.push_back({all_tasks_.back().env->reset(), true});
       }
     }
-    if (regularizer != nullptr) schedule_.emplace(config.cl, spec.lambda, std::vector<double>{});
+    if (hooks != nullptr) schedule_.emplace(config.cl, spec.lambda, std::vector<double>{});
   }
 
   LifeRun run() {
@@ -380,8 +380,9 @@ class LearnerRun {
     const std::size_t task = run_.tasks[j_];
     if (single_task_ && j_ > 0) agent_ = fresh_agent();
     task_steps_ = 0;
-    if (regularizer_ != nullptr && (config_.cl.at_boundaries() || j_ == 0)) {
-      regularizer_->start_task({agent_->policy_view(), agent_->parameters(), j_, run_.tasks.size()});
+    if (hooks_ != nullptr && (config_.cl.at_boundaries() || j_ == 0)) {
+      hooks_->start_task(
+          {agent_->policy_view(), agent_->parameters(), j_, run_.tasks.size(), agent_->transition_loss()});
     }
     const auto after = [this, task](long done) { after_rollout(task, done); };
     if (multitask_) {
@@ -389,13 +390,13 @@ class LearnerRun {
       for (long r = 0; r < rollouts_; ++r) {
         const auto k = static_cast<std::size_t>((static_cast<long>(j_) * rollouts_ + r) % count);
         agent_->set_cursor(cursors_[k]);
-        agent_->train_task(*all_tasks_[k].env, n_steps_, regularizer_, nullptr, false);  // one rollout and update
+        agent_->train_task(*all_tasks_[k].env, n_steps_, hooks_, nullptr, false);  // one rollout and update
         cursors_[k] = agent_->cursor();
         after((r + 1) * n_steps_);
       }
     } else {
       const TaskEnv own = task_env(config_, data_, task, rollouts_ * n_steps_, seed_, j_);
-      agent_->train_task(*own.env, config_.experiment.timesteps_per_task, regularizer_, after);
+      agent_->train_task(*own.env, config_.experiment.timesteps_per_task, hooks_, after);
     }
     if (schedule_ && config_.cl.at_boundaries()) consolidate();
     std::vector<Eigen::VectorXf> keep(config_.life.tasks.size());
@@ -405,24 +406,21 @@ class LearnerRun {
   }
 
   void after_rollout(std::size_t task, long done) {
-    const long before = run_.run_steps;
+    const long before = run_.run_steps, task_steps_before = task_steps_;
     run_.run_steps += done - task_steps_;
     task_steps_ = done;
     if (schedule_) {
       // The detector watches the measured warm and deep water of every step served.
-      // SAC has no rollout: its detected boundaries would need the steps it served (not yet kept).
-      const RolloutBuffer* rollout = agent_->last_rollout();
-      if (rollout == nullptr) throw RunError("detected boundaries need a learner with rollouts (PPO)");
-      const Eigen::MatrixXf& o = rollout->observations;
+      const Eigen::Ref<const Eigen::MatrixXf> o = agent_->last_observations();
       for (Eigen::Index c = 0; c < o.cols(); ++c) {
         const float* column = o.col(c).data();
         const double warm = observed_warm(column), cold = observed_cold(column);
         schedule_->observe(before + c + 1, warm, (warm - cold) / config_.pipeline.features.delta_t_scale);
       }
     }
-    if (regularizer_ != nullptr) {
-      if (agent_->last_rollout() != nullptr) regularizer_->observe_rollout(*agent_->last_rollout());
-      regularizer_->constrain(agent_->parameters());
+    if (hooks_ != nullptr) {
+      hooks_->after_update({done - task_steps_before, agent_->last_rollout()});
+      hooks_->constrain(agent_->parameters());
     }
     const long within = config_.life.curve_interval;
     const bool curve_due = within > 0 ? done / within > (done - agent_->update_steps()) / within
@@ -433,32 +431,34 @@ class LearnerRun {
       run_.curve.push_back({j_, run_.run_steps, now.net_mwh});
       last_curve_ = run_.run_steps;
     }
-    if (schedule_ && regularizer_ != nullptr && !config_.cl.at_boundaries() && schedule_->due(run_.run_steps)) {
+    if (schedule_ && hooks_ != nullptr && !config_.cl.at_boundaries() && schedule_->due(run_.run_steps)) {
       consolidate();
-      regularizer_->start_task({agent_->policy_view(), agent_->parameters(), j_, run_.tasks.size()});
+      hooks_->start_task(
+          {agent_->policy_view(), agent_->parameters(), j_, run_.tasks.size(), agent_->transition_loss()});
     }
     if (stop_requested()) throw RunInterrupted();
   }
 
   void consolidate() {
-    if (regularizer_ == nullptr || !schedule_) return;  // the schedule exists only beside a regularizer
-    static const Eigen::MatrixXf kNoStates;             // a learner without rollouts (SAC)
+    if (hooks_ == nullptr || !schedule_) return;  // the schedule exists only beside method hooks
+    static const Eigen::MatrixXf kNoStates;       // a learner without rollouts (SAC)
     const RolloutBuffer* rollout = agent_->last_rollout();
-    regularizer_->constrain(agent_->parameters());
-    regularizer_->end_task({agent_->policy_view(), agent_->parameters(),
-                            rollout != nullptr ? rollout->observations : kNoStates, agent_->method_rng(), rollout});
-    regularizer_->set_strength(schedule_->consolidate(run_.run_steps, j_));
+    hooks_->constrain(agent_->parameters());
+    hooks_->end_task({agent_->policy_view(), agent_->parameters(),
+                      rollout != nullptr ? rollout->observations : kNoStates, agent_->method_rng(), rollout,
+                      agent_->replay_buffer()});
+    hooks_->set_strength(schedule_->consolidate(run_.run_steps, j_));
     run_.consolidations.push_back(schedule_->events().back());
   }
 
   // Which parameters evaluate task k after the current position: a task-aware method's own for
   // the last earlier position that trained it.
   const Eigen::VectorXf* parameters_for(std::size_t k, std::vector<Eigen::VectorXf>& keep) const {
-    if (regularizer_ == nullptr || !regularizer_->task_aware()) return nullptr;
+    if (hooks_ == nullptr || !hooks_->task_aware()) return nullptr;
     for (std::size_t p = j_ + 1; p-- > 0;) {
       if (run_.tasks[p] != k) continue;
       if (p == j_) return nullptr;
-      keep[k] = regularizer_->task_parameters(p, agent_->parameters());
+      keep[k] = hooks_->task_parameters(p, agent_->parameters());
       return &keep[k];
     }
     return nullptr;
@@ -466,7 +466,7 @@ class LearnerRun {
 
   const Config& config_;
   const LifeData& data_;
-  Regularizer* regularizer_;
+  MethodHooks* hooks_;
   const LifeObserver& observer_;
   std::uint64_t seed_;
   EvaluationSeas seas_;
@@ -485,7 +485,7 @@ class LearnerRun {
 
 }  // namespace
 
-LifeRun run_life(const Config& config, const LifeData& data, const RunSpec& spec, Regularizer* regularizer,
+LifeRun run_life(const Config& config, const LifeData& data, const RunSpec& spec, MethodHooks* hooks,
                  const LifeObserver& observer) {
   if (const LifeControllerInfo* controller = find_life_controller(spec.method)) {
     return run_controller(config, data, spec, *controller);
@@ -494,7 +494,7 @@ LifeRun run_life(const Config& config, const LifeData& data, const RunSpec& spec
     throw InputError("experiment.methods: " + spec.method +
                      " is a controller of the static plant; the plant's life runs its own controllers");
   }
-  return LearnerRun(config, data, spec, regularizer, observer).run();
+  return LearnerRun(config, data, spec, hooks, observer).run();
 }
 
 }  // namespace otec

@@ -136,9 +136,9 @@ struct LifeObserver {
   const std::atomic<bool>* stop = nullptr;
 };
 
-// A learner or reference (PPO with the method's regularizer, nullptr for PPO alone) through the
-// life, or a classical controller of core/control/life_controllers.hpp (no regularizer).
-LifeRun run_life(const Config& config, const LifeData& data, const RunSpec& spec, Regularizer* regularizer,
+// A learner or reference (PPO with the method's hooks, nullptr for PPO alone) through the
+// life, or a classical controller of core/control/life_controllers.hpp (no hooks).
+LifeRun run_life(const Config& config, const LifeData& data, const RunSpec& spec, MethodHooks* hooks,
                  const LifeObserver& observer = {});
 
 }  // namespace otec

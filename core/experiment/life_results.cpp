@@ -44,9 +44,9 @@ std::vector<LifeRun> run_life_matrix(const Config& config, const LifeData& data,
         if (specs[i].method == kHindsight) {
           runs[i] = run_hindsight(config, data, specs[i].seed);
         } else {
-          const std::unique_ptr<Regularizer> regularizer =
-              find_life_controller(specs[i].method) != nullptr ? nullptr : make_regularizer(specs[i], config);
-          runs[i] = run_life(config, data, specs[i], regularizer.get());
+          const std::unique_ptr<MethodHooks> hooks =
+              find_life_controller(specs[i].method) != nullptr ? nullptr : make_method_hooks(specs[i], config);
+          runs[i] = run_life(config, data, specs[i], hooks.get());
         }
         const std::lock_guard<std::mutex> lock(mutex);
         if (done) done(runs[i]);

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/cl/agem.hpp"
+#include "core/cl/agem_sac.hpp"
 #include "core/cl/behaviour_cloning.hpp"
 #include "core/cl/ewc.hpp"
 #include "core/cl/l2.hpp"
@@ -55,7 +56,7 @@ std::vector<MethodInfo> penalty_methods() {
        .section = "ewc",
        .meaning = "λ·Σ F(θ − θ*)², F the diagonal Fisher (paper Eq. 11-12)",
        .strength = [](const Config& c) { return c.ewc.lambda; },
-       .regularizer = [](const RunSpec& s, const Config& c) -> std::unique_ptr<Regularizer> {
+       .hooks = [](const RunSpec& s, const Config& c) -> std::unique_ptr<MethodHooks> {
          return std::make_unique<Ewc>(s.lambda, c.ewc, importance_sample(s, c));
        },
        .validate =
@@ -68,7 +69,7 @@ std::vector<MethodInfo> penalty_methods() {
        .section = "online_ewc",
        .meaning = "EWC with one running Fisher F ← γF + F_k",
        .strength = [](const Config& c) { return c.online_ewc.lambda; },
-       .regularizer = [](const RunSpec& s, const Config& c) -> std::unique_ptr<Regularizer> {
+       .hooks = [](const RunSpec& s, const Config& c) -> std::unique_ptr<MethodHooks> {
          EwcConfig online;
          online.fisher = "online";
          online.online_decay = c.online_ewc.decay;
@@ -86,7 +87,7 @@ std::vector<MethodInfo> penalty_methods() {
        .section = "l2",
        .meaning = "λ·Σ(θ − θ*)² toward the parameters after the latest task",
        .strength = [](const Config& c) { return c.l2.lambda; },
-       .regularizer = [](const RunSpec& s, const Config& c) -> std::unique_ptr<Regularizer> {
+       .hooks = [](const RunSpec& s, const Config& c) -> std::unique_ptr<MethodHooks> {
          return std::make_unique<L2>(s.lambda, c.l2);
        },
        .validate = [](const Config& c,
@@ -96,7 +97,7 @@ std::vector<MethodInfo> penalty_methods() {
        .section = "l2_init",
        .meaning = "λ·Σ(θ − θ₀)² toward the initial parameters, from the first task",
        .strength = [](const Config& c) { return c.l2_init.lambda; },
-       .regularizer = [](const RunSpec& s, const Config& c) -> std::unique_ptr<Regularizer> {
+       .hooks = [](const RunSpec& s, const Config& c) -> std::unique_ptr<MethodHooks> {
          return std::make_unique<L2Init>(s.lambda, c.l2_init);
        },
        .validate = [](const Config& c,
@@ -106,7 +107,7 @@ std::vector<MethodInfo> penalty_methods() {
        .section = "mas",
        .meaning = "λ·Σ Ω(θ − θ*)², Ω = mean |∂(‖μ‖² + ‖log σ‖²)/∂θ|, summed over tasks",
        .strength = [](const Config& c) { return c.mas.lambda; },
-       .regularizer = [](const RunSpec& s, const Config& c) -> std::unique_ptr<Regularizer> {
+       .hooks = [](const RunSpec& s, const Config& c) -> std::unique_ptr<MethodHooks> {
          return std::make_unique<Mas>(s.lambda, c.mas, importance_sample(s, c));
        },
        .validate = [](const Config& c,
@@ -116,7 +117,7 @@ std::vector<MethodInfo> penalty_methods() {
        .section = "si",
        .meaning = "λ·Σ Ω(θ − θ*)², Ω from the path integral −Σ g·Δθ of each task",
        .strength = [](const Config& c) { return c.si.lambda; },
-       .regularizer = [](const RunSpec& s, const Config& c) -> std::unique_ptr<Regularizer> {
+       .hooks = [](const RunSpec& s, const Config& c) -> std::unique_ptr<MethodHooks> {
          return std::make_unique<Si>(s.lambda, c.si);
        },
        .validate =
@@ -137,7 +138,7 @@ std::vector<MethodInfo> other_methods() {
        .section = "bc",
        .meaning = "λ·mean ‖μ(s) − μ*(s)‖² + ‖log σ − log σ*‖² on a memory minibatch of past states",
        .strength = [](const Config& c) { return c.bc.lambda; },
-       .regularizer = [](const RunSpec& s, const Config& c) -> std::unique_ptr<Regularizer> {
+       .hooks = [](const RunSpec& s, const Config& c) -> std::unique_ptr<MethodHooks> {
          return std::make_unique<BehaviourCloning>(s.lambda, c.bc, static_cast<std::uint64_t>(s.seed), c.ppo.batch_size,
                                                    task_sampling(c));
        },
@@ -151,7 +152,7 @@ std::vector<MethodInfo> other_methods() {
        .display = "PPO+A-GEM",
        .section = "agem",
        .meaning = "PPO gradient projected not to raise the actor's loss on past transitions",
-       .regularizer = [](const RunSpec& s, const Config& c) -> std::unique_ptr<Regularizer> {
+       .hooks = [](const RunSpec& s, const Config& c) -> std::unique_ptr<MethodHooks> {
          return std::make_unique<Agem>(c.agem, c.ppo, static_cast<std::uint64_t>(s.seed), task_sampling(c));
        },
        .validate =
@@ -164,7 +165,7 @@ std::vector<MethodInfo> other_methods() {
        .section = "packnet",
        .meaning = "actor weights shared out by magnitude pruning, frozen per task; each task evaluated with its mask "
                   "(task-aware)",
-       .regularizer = [](const RunSpec& /*s*/, const Config& c) -> std::unique_ptr<Regularizer> {
+       .hooks = [](const RunSpec& /*s*/, const Config& c) -> std::unique_ptr<MethodHooks> {
          return std::make_unique<PackNet>(c.packnet, protocol_of(c).steps_per_task);
        },
        .validate =
@@ -172,18 +173,22 @@ std::vector<MethodInfo> other_methods() {
              require_fraction(check, "packnet.retrain_fraction", c.packnet.retrain_fraction);
              check.require(c.packnet.retrain_fraction < 1, "packnet.retrain_fraction", "must be below 1");
              const auto& m = c.experiment.methods;
-             check.require(c.cl.at_boundaries() || std::find(m.begin(), m.end(), "ppo_packnet") == m.end(),
-                           "cl.consolidate", "must be boundary for ppo_packnet: it packs one task per known boundary");
+             for (const char* packnet : {"ppo_packnet", "sac_packnet"}) {
+               check.require(c.cl.at_boundaries() || std::find(m.begin(), m.end(), packnet) == m.end(),
+                             "cl.consolidate",
+                             std::string("must be boundary for ") + packnet + ": it packs one task per known boundary");
+             }
            },
        .task_aware = true},
   };
 }
 
 // The methods on Soft Actor-Critic, the off-policy base learner (docs/sac.md): fine-tuning, and
-// the methods that act on the parameters alone, as they run on PPO — the same config section,
-// strength and penalty on the policy's parameters (SAC's actor; with regularize_critic, the
-// critics too, as Continual World's regularize_critic), SI's path integral over SAC's gradient
-// steps.
+// the family as on PPO — the same config section, strength and settings — run as Continual World
+// runs it on SAC: the penalties on the actor (with regularize_critic, the critics too), SI's path
+// integral over SAC's gradient steps, EWC's Fisher, MAS's importance and BC's and A-GEM's memories
+// on transitions drawn from the replay buffer at a task's end, A-GEM's reference gradient from
+// SAC's own losses, PackNet's masks on the actor.
 std::vector<MethodInfo> sac_methods() {
   std::vector<MethodInfo> methods = {
       {.name = "sac",
@@ -191,13 +196,28 @@ std::vector<MethodInfo> sac_methods() {
        .section = "sac",
        .meaning = "fine-tuning on SAC: Soft Actor-Critic carried from task to task, its replay buffer by sac.replay",
        .learner = LearnerKind::sac}};
-  for (const MethodInfo& on_ppo : penalty_methods()) {
-    if (on_ppo.name != "ppo_l2" && on_ppo.name != "ppo_l2_init" && on_ppo.name != "ppo_si") continue;
-    MethodInfo on_sac = on_ppo;
-    on_sac.name = "sac" + on_ppo.name.substr(3);        // sac_l2, ...
-    on_sac.display = "SAC" + on_ppo.display.substr(3);  // SAC+L2, ...
-    on_sac.meaning = on_ppo.meaning + ", on SAC";
+  std::vector<MethodInfo> on_ppo = penalty_methods();
+  for (MethodInfo& m : other_methods()) on_ppo.push_back(std::move(m));
+  for (const MethodInfo& m : on_ppo) {
+    MethodInfo on_sac = m;
+    on_sac.name = "sac" + m.name.substr(3);        // sac_l2, ...
+    on_sac.display = "SAC" + m.display.substr(3);  // SAC+L2, ...
+    on_sac.meaning = m.meaning + ", on SAC";
     on_sac.learner = LearnerKind::sac;
+    if (m.name == "ppo_bc") {
+      // Each SAC minibatch is joined by a memory minibatch of its size.
+      on_sac.hooks = [](const RunSpec& s, const Config& c) -> std::unique_ptr<MethodHooks> {
+        return std::make_unique<BehaviourCloning>(s.lambda, c.bc, static_cast<std::uint64_t>(s.seed), c.sac.batch_size,
+                                                  task_sampling(c));
+      };
+    }
+    if (m.name == "ppo_agem") {
+      // The reference gradient is SAC's own loss on remembered transitions.
+      on_sac.meaning = "SAC gradient (actor and critics) projected not to raise SAC's loss on past transitions";
+      on_sac.hooks = [](const RunSpec& s, const Config& c) -> std::unique_ptr<MethodHooks> {
+        return std::make_unique<SacAgem>(c.agem, c.sac.batch_size, static_cast<std::uint64_t>(s.seed));
+      };
+    }
     methods.push_back(std::move(on_sac));
   }
   return methods;
@@ -311,9 +331,9 @@ std::string methods_markdown() {
   return out;
 }
 
-std::unique_ptr<Regularizer> make_regularizer(const RunSpec& spec, const Config& config) {
+std::unique_ptr<MethodHooks> make_method_hooks(const RunSpec& spec, const Config& config) {
   const MethodInfo& info = method_info(spec.method);
-  return info.regularizer != nullptr ? info.regularizer(spec, config) : nullptr;
+  return info.hooks != nullptr ? info.hooks(spec, config) : nullptr;
 }
 
 }  // namespace otec

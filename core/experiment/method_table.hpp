@@ -1,7 +1,7 @@
 #pragma once
 // The methods a run can use, one table entry each: its name in experiment.methods, --methods
 // and every CSV, what it adds to PPO, and how a run builds it — its strength λ, its
-// regularizer, the strategy its agent meets the tasks with, the checks of its config
+// hooks, the strategy its agent meets the tasks with, the checks of its config
 // section. Construction, defaults, validation, --help, the list in docs/methods.md and the tests all
 // read this table (docs/methods.md: adding a method).
 #include <memory>
@@ -15,7 +15,7 @@ namespace otec {
 struct Config;
 struct RunSpec;
 class ConfigCheck;
-class Regularizer;
+class MethodHooks;
 
 enum class MethodKind {
   learner,     // PPO or SAC with or without a continual-learning method, trained task after task
@@ -42,8 +42,8 @@ struct MethodInfo {
   LearnerKind learner = LearnerKind::ppo;
   // λ when experiment.lambda is empty; nullptr: no strength (the method runs once, at λ = 0).
   double (*strength)(const Config&) = nullptr;
-  // Its regularizer at the run's λ; nullptr: PPO alone.
-  std::unique_ptr<Regularizer> (*regularizer)(const RunSpec&, const Config&) = nullptr;
+  // Its hooks at the run's λ; nullptr: PPO alone.
+  std::unique_ptr<MethodHooks> (*hooks)(const RunSpec&, const Config&) = nullptr;
   // How its agent meets the tasks (learners and references).
   TaskStrategyFactory strategy = sequential_tasks;
   // Its run when it is a controller.
@@ -79,7 +79,7 @@ std::string methods_markdown();
 const MethodInfo* method_with_role(MethodRole role);
 // Whether `method` has that role.
 bool has_role(const std::string& method, MethodRole role);
-// The regularizer a method needs, at the run's λ (nullptr for PPO alone).
-std::unique_ptr<Regularizer> make_regularizer(const RunSpec& spec, const Config& config);
+// The hooks a method needs, at the run's λ (nullptr for PPO alone).
+std::unique_ptr<MethodHooks> make_method_hooks(const RunSpec& spec, const Config& config);
 
 }  // namespace otec

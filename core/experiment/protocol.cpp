@@ -169,7 +169,7 @@ double normalized_score(double reward, double oracle, double random) {
 
 namespace {
 
-// What a checkpoint keeps of a run's stream beyond the agent and the regularizer, one line each.
+// What a checkpoint keeps of a run's stream beyond the agent and the hooks, one line each.
 std::string protocol_state(const RegimeStream& stream, const ConsolidationSchedule* schedule, const Learner& agent,
                            const StreamTotals& online) {
   char totals[160];
@@ -201,12 +201,12 @@ void restore_protocol_state(const std::string& text, RegimeStream& stream, Conso
   agent.set_cursor({stream.observation(), episode_start});
 }
 
-// A resumed run's results so far, with the agent, the regularizer, the stream and the schedule
+// A resumed run's results so far, with the agent, the hooks, the stream and the schedule
 // put back as they were after its last completed task.
 RunResult resume_run(const ResumePoint& resume, const RunSpec& spec, std::size_t task_count, RegimeStream& stream,
-                     ConsolidationSchedule* schedule, Learner& agent, Regularizer* regularizer) {
+                     ConsolidationSchedule* schedule, Learner& agent, MethodHooks* hooks) {
   RunResult result = resume.history;
-  resume.restore(agent, regularizer);
+  resume.restore(agent, hooks);
   if (!resume.protocol_state.empty()) {
     try {
       restore_protocol_state(resume.protocol_state, stream, schedule, agent, result.online);
@@ -216,8 +216,9 @@ RunResult resume_run(const ResumePoint& resume, const RunSpec& spec, std::size_t
   }
   if (schedule != nullptr) {
     result.consolidations = schedule->events();
-    regularizer->set_strength(schedule->strength());
-    regularizer->resume({agent.policy_view(), agent.parameters(), result.rewards.size(), task_count});
+    hooks->set_strength(schedule->strength());
+    hooks->resume(
+        {agent.policy_view(), agent.parameters(), result.rewards.size(), task_count, agent.transition_loss()});
   }
   return result;
 }
@@ -244,11 +245,11 @@ void take_served(RegimeStream& stream, const ExperimentData& data, long before, 
   stream.clear_log();
 }
 
-// The rollout just trained on, for the methods that sample the whole task, then the parameters
-// for those that hold some fixed (PackNet's pruning happens at a rollout's end).
-void observe_rollout(Regularizer& regularizer, Learner& agent) {
-  if (agent.last_rollout() != nullptr) regularizer.observe_rollout(*agent.last_rollout());
-  regularizer.constrain(agent.parameters());
+// The update just made (PPO's rollout, for the methods that sample the whole task), then the
+// parameters for the methods that hold some fixed (PackNet's pruning happens at an update's end).
+void after_update(MethodHooks& hooks, Learner& agent, long env_steps) {
+  hooks.after_update({env_steps, agent.last_rollout()});
+  hooks.constrain(agent.parameters());
 }
 
 }  // namespace
@@ -288,14 +289,14 @@ class WithinTaskCheckpoints {
 
 // Algorithm 1, lines 16–17: the Fisher on the task's sample (the final rollout in the paper's
 // cl.task_sample), then θ* ← θ; the schedule's λ from here on.
-void consolidate_method(Learner& learner, Regularizer& regularizer, ConsolidationSchedule& schedule, RunResult& result,
+void consolidate_method(Learner& learner, MethodHooks& hooks, ConsolidationSchedule& schedule, RunResult& result,
                         std::size_t j) {
   static const Eigen::MatrixXf kNoStates;  // a learner without rollouts (SAC)
   const RolloutBuffer* rollout = learner.last_rollout();
-  regularizer.constrain(learner.parameters());
-  regularizer.end_task({learner.policy_view(), learner.parameters(),
-                        rollout != nullptr ? rollout->observations : kNoStates, learner.method_rng(), rollout});
-  regularizer.set_strength(schedule.consolidate(result.run_steps, j));
+  hooks.constrain(learner.parameters());
+  hooks.end_task({learner.policy_view(), learner.parameters(), rollout != nullptr ? rollout->observations : kNoStates,
+                  learner.method_rng(), rollout, learner.replay_buffer()});
+  hooks.set_strength(schedule.consolidate(result.run_steps, j));
   result.consolidations.push_back(schedule.events().back());
 }
 
@@ -310,7 +311,7 @@ std::string failure_message(const RunSpec& spec, const ExperimentData& data, con
 }  // namespace
 
 RunResult run_protocol(const Config& config, const ExperimentData& data, const RunSpec& spec,
-                       const std::vector<std::size_t>& tasks, Regularizer* regularizer, const RunObserver& observer,
+                       const std::vector<std::size_t>& tasks, MethodHooks* hooks, const RunObserver& observer,
                        const ResumePoint* resume) {
   RunResult result;
   const auto fresh_agent = [&] { return run_learner(config, spec); };
@@ -318,10 +319,10 @@ RunResult run_protocol(const Config& config, const ExperimentData& data, const R
   RegimeStream stream(data.train, config.env, {tasks, plan.steps_per_task, plan.transition_steps},
                       Rng(static_cast<std::uint64_t>(spec.seed), kMixingStream));
   std::optional<ConsolidationSchedule> schedule;
-  if (regularizer != nullptr) schedule.emplace(config.cl, spec.lambda, boundary_distances(config, data, tasks));
+  if (hooks != nullptr) schedule.emplace(config.cl, spec.lambda, boundary_distances(config, data, tasks));
   std::unique_ptr<Learner> owner = fresh_agent();
   if (resume != nullptr)
-    result = resume_run(*resume, spec, tasks.size(), stream, schedule ? &*schedule : nullptr, *owner, regularizer);
+    result = resume_run(*resume, spec, tasks.size(), stream, schedule ? &*schedule : nullptr, *owner, hooks);
   result.spec = spec;
   result.tasks = tasks;
   const long interval = config.experiment.eval_interval > 0 ? config.experiment.eval_interval : config.ppo.n_steps;
@@ -330,7 +331,7 @@ RunResult run_protocol(const Config& config, const ExperimentData& data, const R
   long resumed_steps = resume != nullptr ? resume->task_steps : 0;  // of task j, by a checkpoint within it
   const std::unique_ptr<TaskStrategy> strategy = method_info(spec.method).strategy(config, data, tasks, j);
   WithinTaskCheckpoints within(strategy->uses_stream() ? config.experiment.checkpoint_every : 0, result.run_steps);
-  const auto consolidate = [&](Learner& agent) { consolidate_method(agent, *regularizer, *schedule, result, j); };
+  const auto consolidate = [&](Learner& agent) { consolidate_method(agent, *hooks, *schedule, result, j); };
   try {
     for (; j < tasks.size(); ++j) {
       if (observer.stop_requested()) throw RunInterrupted();
@@ -340,43 +341,43 @@ RunResult run_protocol(const Config& config, const ExperimentData& data, const R
       if (done_before == 0 && strategy->fresh_agent(j)) owner = fresh_agent();
       Learner& agent = *owner;
       const bool boundaries = config.cl.at_boundaries();
-      const TaskMasks masks{regularizer, &tasks, j};
-      if (regularizer != nullptr && done_before == 0 && (boundaries || result.run_steps == 0)) {
-        regularizer->start_task({agent.policy_view(), agent.parameters(), j, tasks.size()});
+      const TaskMasks masks{hooks, &tasks, j};
+      if (hooks != nullptr && done_before == 0 && (boundaries || result.run_steps == 0)) {
+        hooks->start_task({agent.policy_view(), agent.parameters(), j, tasks.size(), agent.transition_loss()});
       }
       const auto after_rollout = [&](long done) {
-        const long before = result.run_steps;
-        result.run_steps += done - task_steps;
+        const long before = result.run_steps, update_steps = done - task_steps;
+        result.run_steps += update_steps;
         task_steps = done;
         take_served(stream, data, before, schedule ? &*schedule : nullptr, result.online);
-        if (regularizer != nullptr) observe_rollout(*regularizer, agent);
+        if (hooks != nullptr) after_update(*hooks, agent, update_steps);
         if (config.experiment.train_stats) {
-          const double penalty = regularizer != nullptr ? regularizer->penalty(agent.parameters()) : 0.0;
+          const double penalty = hooks != nullptr ? hooks->penalty(agent.parameters()) : 0.0;
           result.updates.push_back({j, result.run_steps, agent.update_quantities(penalty)});
         }
         if (result.run_steps - result.last_eval >= interval) {
           result.curve.push_back({j, result.run_steps, evaluate_all(agent, data, config.env, masks)});
           result.last_eval = result.run_steps;
         }
-        if (schedule && regularizer != nullptr && !boundaries && schedule->due(result.run_steps)) {
+        if (schedule && hooks != nullptr && !boundaries && schedule->due(result.run_steps)) {
           consolidate(agent);
-          regularizer->start_task({agent.policy_view(), agent.parameters(), j, tasks.size()});
+          hooks->start_task({agent.policy_view(), agent.parameters(), j, tasks.size(), agent.transition_loss()});
         }
         if (within.due(result.run_steps, task_steps, plan.steps_per_task) && observer.task_progress) {
           static const std::vector<double> kNoRewards;
-          observer.task_progress({spec, j, data.regimes[tasks[j]].config.name, task_steps, kNoRewards, agent,
-                                  regularizer, result,
-                                  protocol_state(stream, schedule ? &*schedule : nullptr, agent, result.online), true});
+          observer.task_progress({spec, j, data.regimes[tasks[j]].config.name, task_steps, kNoRewards, agent, hooks,
+                                  result, protocol_state(stream, schedule ? &*schedule : nullptr, agent, result.online),
+                                  true});
         }
         if (observer.stop_requested()) throw RunInterrupted();
       };
-      strategy->train_task(agent, j, stream, regularizer, after_rollout, done_before);
+      strategy->train_task(agent, j, stream, hooks, after_rollout, done_before);
       if (schedule && boundaries) consolidate(agent);
       result.rewards.push_back(evaluate_all(agent, data, config.env, masks));
       if (plant_of(config.env).physical()) result.plant.push_back(evaluate_plant_all(agent, data, config.env, masks));
       if (observer.task_done) {
         observer.task_done(
-            {spec, j, data.regimes[tasks[j]].config.name, task_steps, result.rewards.back(), agent, regularizer, result,
+            {spec, j, data.regimes[tasks[j]].config.name, task_steps, result.rewards.back(), agent, hooks, result,
              strategy->uses_stream() ? protocol_state(stream, schedule ? &*schedule : nullptr, agent, result.online)
                                      : ""});
       }

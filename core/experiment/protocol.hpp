@@ -15,8 +15,8 @@
 #include "core/env/otec_env.hpp"
 #include "core/experiment/config.hpp"
 #include "core/rl/learner.hpp"
+#include "core/rl/method_hooks.hpp"
 #include "core/rl/ppo_agent.hpp"
-#include "core/rl/regularizer.hpp"
 
 namespace otec {
 
@@ -94,7 +94,7 @@ struct RunResult {
   std::vector<std::vector<PlantMeans>> plant;  // a physical plant's output, like rewards (empty for Eq. 4)
   std::vector<CurvePoint> curve;
   std::vector<UpdateRecord> updates;               // every update of the learner (experiment.train_stats)
-  std::vector<ConsolidationEvent> consolidations;  // every consolidation of the regularizer
+  std::vector<ConsolidationEvent> consolidations;  // every consolidation of the method
   StreamTotals online;
   long run_steps = 0;  // env steps trained so far
   long last_eval = 0;  // run step of the last learning-curve evaluation
@@ -111,7 +111,7 @@ struct TaskSnapshot {
   long steps;                          // env steps of this task
   const std::vector<double>& rewards;  // R[task][k] for every regime k
   const Learner& agent;
-  const Regularizer* regularizer;
+  const MethodHooks* hooks;
   const RunResult& history;    // everything up to and including this task
   std::string protocol_state;  // the stream's and the consolidation schedule's state, for --resume
   bool within_task = false;    // a checkpoint within the task (experiment.checkpoint_every): `steps` of it
@@ -127,10 +127,10 @@ struct RunObserver {
 };
 
 // Where a resumed run picks up: the results of its completed tasks and how to put the agent
-// and the regularizer back in the state they had after the last of them.
+// and the hooks back in the state they had after the last of them.
 struct ResumePoint {
   RunResult history;
-  std::function<void(Learner&, Regularizer*)> restore;
+  std::function<void(Learner&, MethodHooks*)> restore;
   std::string protocol_state;  // TaskSnapshot::protocol_state of that task end
   long task_steps = 0;         // > 0: env steps of the next task already trained (a checkpoint within it)
 };
@@ -150,7 +150,7 @@ inline std::size_t cycle_of(std::size_t j, std::size_t task_count, int passes) {
 // (PackNet), the method's for the last position ≤ `current` of `tasks` that trained the regime
 // (the agent's own for the current position and for regimes not trained yet).
 struct TaskMasks {
-  const Regularizer* method = nullptr;
+  const MethodHooks* method = nullptr;
   const std::vector<std::size_t>* tasks = nullptr;
   std::size_t current = 0;
 };
@@ -172,7 +172,7 @@ std::unique_ptr<Learner> make_learner(LearnerKind kind, int observation_size, in
 // Trains one run through `tasks` (from `resume` if given). A run whose numbers stop being
 // finite comes back `failed` with the reason; one stopped by observer.stop, `interrupted`.
 RunResult run_protocol(const Config& config, const ExperimentData& data, const RunSpec& spec,
-                       const std::vector<std::size_t>& tasks, Regularizer* regularizer, const RunObserver& observer,
+                       const std::vector<std::size_t>& tasks, MethodHooks* hooks, const RunObserver& observer,
                        const ResumePoint* resume = nullptr);
 
 }  // namespace otec

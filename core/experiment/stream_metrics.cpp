@@ -33,7 +33,7 @@ DetectionStats detection_stats(const RunResult& run, const ExperimentData::Proto
   return stats;
 }
 
-bool consolidates(const RunSpec& spec) { return method_info(spec.method).regularizer != nullptr; }
+bool consolidates(const RunSpec& spec) { return method_info(spec.method).hooks != nullptr; }
 
 std::vector<CycleReturn> cycle_returns(const RunResult& run, const ExperimentData& data) {
   std::vector<CycleReturn> out;

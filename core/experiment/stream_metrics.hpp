@@ -19,7 +19,7 @@ struct DetectionStats {
   std::size_t missed() const { return boundaries - found; }
 };
 DetectionStats detection_stats(const RunResult& run, const ExperimentData::Protocol& protocol);
-// Whether a run's method has a regularizer that consolidates (not PPO, not the references):
+// Whether a run's method has hooks that consolidate (not PPO, not the references):
 // under `consolidate: detected` its detections are scored, none found being all boundaries missed.
 bool consolidates(const RunSpec& spec);
 

@@ -44,9 +44,9 @@ std::vector<RunResult> run_sweep(const Config& config, const ExperimentData& dat
           results[i] = method.controller(config, data, specs[i], tasks);
           continue;
         }
-        const auto regularizer = make_regularizer(specs[i], config);
+        const auto hooks = make_method_hooks(specs[i], config);
         const ResumePoint* from = resume != nullptr && (*resume)[i] ? &*(*resume)[i] : nullptr;
-        results[i] = run_protocol(config, data, specs[i], tasks, regularizer.get(), observer, from);
+        results[i] = run_protocol(config, data, specs[i], tasks, hooks.get(), observer, from);
       } catch (...) {
         const std::lock_guard<std::mutex> lock(failure_mutex);
         if (!failure) failure = std::current_exception();

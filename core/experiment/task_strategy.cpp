@@ -6,15 +6,15 @@ namespace {
 class SequentialTasks : public TaskStrategy {
  public:
   explicit SequentialTasks(long timesteps_per_task) : timesteps_per_task_(timesteps_per_task) {}
-  void train_task(Learner& agent, std::size_t task, RegimeStream& stream, Regularizer* regularizer,
+  void train_task(Learner& agent, std::size_t task, RegimeStream& stream, MethodHooks* hooks,
                   const AfterRollout& after_rollout, long done) override {
     if (done == 0) {
-      agent.train_task(stream, timesteps_per_task_, regularizer, after_rollout, stream.begin_task(task));
+      agent.train_task(stream, timesteps_per_task_, hooks, after_rollout, stream.begin_task(task));
       return;
     }
     // The stream and the agent's cursor were restored where the checkpoint stood.
     agent.train_task(
-        stream, timesteps_per_task_ - done, regularizer, [&](long steps) { after_rollout(done + steps); }, false);
+        stream, timesteps_per_task_ - done, hooks, [&](long steps) { after_rollout(done + steps); }, false);
   }
 
  private:
@@ -48,7 +48,7 @@ class RoundRobin : public TaskStrategy {
     }
   }
 
-  void train_task(Learner& agent, std::size_t task, RegimeStream& /*stream*/, Regularizer* regularizer,
+  void train_task(Learner& agent, std::size_t task, RegimeStream& /*stream*/, MethodHooks* hooks,
                   const AfterRollout& after_rollout, long /*done*/) override {
     // Never resumed within a task: uses_stream() is false, so the protocol keeps no checkpoint there.
     for (long r = 0; r < rollouts_per_task_; ++r) {
@@ -56,7 +56,7 @@ class RoundRobin : public TaskStrategy {
                                               static_cast<long>(envs_.size()));
       agent.set_cursor(cursors_[k]);
       // One rollout and its update, the episode going on where it stood.
-      agent.train_task(envs_[k], n_steps_, regularizer, nullptr, false);
+      agent.train_task(envs_[k], n_steps_, hooks, nullptr, false);
       cursors_[k] = agent.cursor();
       after_rollout((r + 1) * n_steps_);
     }

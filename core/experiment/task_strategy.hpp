@@ -22,7 +22,7 @@ class TaskStrategy {
   virtual bool fresh_agent(std::size_t /*task*/) const { return false; }
   // Trains `agent` on task j of the run, one update at a time; `done` > 0: that many of the task's
   // steps are trained already (a run resumed within the task), and training goes on from there.
-  virtual void train_task(Learner& agent, std::size_t task, RegimeStream& stream, Regularizer* regularizer,
+  virtual void train_task(Learner& agent, std::size_t task, RegimeStream& stream, MethodHooks* hooks,
                           const AfterRollout& after_rollout, long done) = 0;
   // Whether the regime stream holds the run's position, which a checkpoint then keeps; a
   // strategy with environments of its own rebuilds them on resume from the tasks done.

@@ -3,7 +3,7 @@
 // (sac_agent.hpp). The protocols train it task by task through an Environment, evaluate its
 // deterministic policy, checkpoint and restore its state, and log its updates; they know
 // nothing else of it. A continual-learning method hooks into its update through the
-// Regularizer it is given.
+// MethodHooks it is given.
 #include <Eigen/Dense>
 #include <cstdint>
 #include <functional>
@@ -12,9 +12,9 @@
 
 #include "core/common/rng.hpp"
 #include "core/env/environment.hpp"
+#include "core/rl/method_hooks.hpp"
 #include "core/rl/policy_view.hpp"
 #include "core/rl/ppo_config.hpp"
-#include "core/rl/regularizer.hpp"
 #include "core/rl/rollout_buffer.hpp"
 
 namespace otec {
@@ -56,6 +56,12 @@ class Learner {
   // PPO's last rollout, which the methods that sample a task take their columns from; null for a
   // learner without rollouts (SAC).
   virtual const RolloutBuffer* last_rollout() const { return nullptr; }
+  // SAC's loss on remembered transitions (A-GEM's reference); null for PPO.
+  virtual TransitionLoss* transition_loss() { return nullptr; }
+  // SAC's replay buffer, which its methods draw a task's transitions from; null for PPO.
+  virtual const ReplayBuffer* replay_buffer() const { return nullptr; }
+  // The observations of the last update's env steps, in order (what a change detector watches).
+  virtual Eigen::Ref<const Eigen::MatrixXf> last_observations() const = 0;
   // The flat vector the methods regularize and the evaluations act with.
   virtual Eigen::VectorXf& parameters() = 0;
   virtual const Eigen::VectorXf& parameters() const = 0;
@@ -64,7 +70,7 @@ class Learner {
   // Trains until at least `timesteps` env steps of the task, one update at a time (a PPO rollout,
   // a SAC block of update_every steps), calling `after_update` with the task's steps so far.
   // `reset`: start_task first (else training continues where the cursor stands).
-  virtual void train_task(Environment& env, long timesteps, Regularizer* regularizer,
+  virtual void train_task(Environment& env, long timesteps, MethodHooks* hooks,
                           const std::function<void(long)>& after_update, bool reset = true) = 0;
   // Env steps between two updates: the unit of train_task's progress.
   virtual long update_steps() const = 0;

@@ -112,12 +112,12 @@ double explained_variance(const RolloutBuffer& buffer) {
 
 }  // namespace
 
-UpdateStats PpoAgent::update(Regularizer* regularizer) {
+UpdateStats PpoAgent::update(MethodHooks* hooks) {
   const PpoCoefficients coefficients{config_.clip_range, config_.vf_coef, config_.ent_coef, true};
   const auto n = static_cast<std::size_t>(buffer_.size());
   const auto batch = static_cast<std::size_t>(config_.batch_size);
   const auto max_norm = static_cast<float>(config_.max_grad_norm);
-  const bool observes_steps = regularizer != nullptr && regularizer->observes_steps();
+  const bool observes_steps = hooks != nullptr && hooks->observes_steps();
   UpdateStats stats;
   for (int epoch = 0; epoch < config_.n_epochs; ++epoch) {
     minibatch_rng_.permutation(order_);
@@ -137,7 +137,7 @@ UpdateStats PpoAgent::update(Regularizer* regularizer) {
                                           mb_advantages_.head(b), mb_returns_.head(b)};
       stats.last = loss_.evaluate(params_.data(), minibatch, coefficients, grads_.data(), GradientWrite::overwrite);
       if (observes_steps) task_grads_ = grads_;
-      if (regularizer != nullptr) regularizer->add_gradient(params_, grads_);
+      if (hooks != nullptr) hooks->add_gradient(params_, grads_);
       stats.grad_norm = grads_.norm();
       stats.policy_loss += stats.last.policy_loss;
       stats.value_loss += stats.last.value_loss;
@@ -151,8 +151,8 @@ UpdateStats PpoAgent::update(Regularizer* regularizer) {
                              " in the PPO update");
       }
       adam_.step(params_, grads_, clip_scale(stats.grad_norm, max_norm));  // clip_grad_norm_ then Adam
-      if (regularizer != nullptr) regularizer->constrain(params_);
-      if (observes_steps) regularizer->after_step(task_grads_, params_);
+      if (hooks != nullptr) hooks->constrain(params_);
+      if (observes_steps) hooks->after_step(task_grads_, params_);
       ++stats.minibatches;
     }
   }
@@ -169,14 +169,14 @@ UpdateStats PpoAgent::update(Regularizer* regularizer) {
   return stats;
 }
 
-void PpoAgent::train_task(Environment& env, long timesteps, Regularizer* regularizer,
+void PpoAgent::train_task(Environment& env, long timesteps, MethodHooks* hooks,
                           const std::function<void(long)>& after_rollout, bool reset) {
   if (reset) start_task(env);
   long done = 0;
   while (done < timesteps) {
     collect_rollout(env);
     done += buffer_.size();
-    update(regularizer);
+    update(hooks);
     if (after_rollout) after_rollout(done);
   }
 }

@@ -1,7 +1,7 @@
 #pragma once
 // PPO as Stable-Baselines3 1.7 runs it (docs/ppo.md): rollouts of n_steps with the unclipped
 // action stored and the truncation bootstrap r += γ·V(s_T), GAE, then n_epochs of shuffled
-// minibatches: loss, regularizer gradient, global-norm clip, Adam. One agent is one run:
+// minibatches: loss, the method's gradient term, global-norm clip, Adam. One agent is one run:
 // single-threaded and bit-reproducible from its seed.
 #include <Eigen/Dense>
 #include <array>
@@ -16,8 +16,8 @@
 #include "core/nn/adam.hpp"
 #include "core/rl/actor_critic.hpp"
 #include "core/rl/learner.hpp"
+#include "core/rl/method_hooks.hpp"
 #include "core/rl/ppo_loss.hpp"
-#include "core/rl/regularizer.hpp"
 #include "core/rl/rng_streams.hpp"
 #include "core/rl/rollout_buffer.hpp"
 
@@ -45,6 +45,7 @@ class PpoAgent final : public Learner {
   const PolicyView& policy_view() const override { return network_; }
   Rng& method_rng() override { return fisher_rng_; }
   const RolloutBuffer* last_rollout() const override { return &buffer_; }
+  Eigen::Ref<const Eigen::MatrixXf> last_observations() const override { return buffer_.observations; }
   LearnerKind kind() const override { return LearnerKind::ppo; }
   int observation_size() const override { return static_cast<int>(network_.actor().shape().inputs()); }
   int action_size() const override { return network_.action_size(); }
@@ -69,14 +70,14 @@ class PpoAgent final : public Learner {
     last_episode_start_ = cursor.episode_start;
   }
   void collect_rollout(Environment& env);
-  UpdateStats update(Regularizer* regularizer);
+  UpdateStats update(MethodHooks* hooks);
   const UpdateStats& last_update() const { return last_update_; }
 
   // Trains in whole rollouts, calling `after_update` after each rollout's update. `reset`: a
   // new episode first (else the rollouts continue the stream where the last one stopped:
   // gradual shifts).
-  void train_task(Environment& env, long timesteps, Regularizer* regularizer,
-                  const std::function<void(long)>& after_update, bool reset = true) override;
+  void train_task(Environment& env, long timesteps, MethodHooks* hooks, const std::function<void(long)>& after_update,
+                  bool reset = true) override;
   long update_steps() const override { return config_.n_steps; }
   std::vector<double> update_quantities(double penalty) const override;
 

@@ -36,6 +36,8 @@ class ReplayBuffer {
   void sample(Rng& rng, TransitionBatch& batch) const;
 
   Eigen::Index size() const { return size_; }
+  int observation_size() const { return static_cast<int>(observations_.rows()); }
+  int action_size() const { return static_cast<int>(actions_.rows()); }
   Eigen::Index capacity() const { return capacity_; }
   std::int64_t seen() const { return seen_; }  // transitions stored since the buffer began (reservoir's count)
   ReplayPolicy policy() const { return policy_; }

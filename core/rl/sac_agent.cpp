@@ -30,11 +30,13 @@ SacAgent::SacAgent(int observation_size, int action_size, const NetworkConfig& n
       method_rng_(seed, kFisherStream),
       replay_(observation_size, action_size, sac.buffer_size, parse_replay_policy(sac.replay)),
       loss_(network_, sac.batch_size),
+      reference_loss_(network_, sac.batch_size),
       batch_(observation_size, action_size, sac.batch_size),
       noise_(action_size, sac.batch_size),
       next_noise_(action_size, sac.batch_size),
       step_ws_(network_.actor().shape(), 1),
-      step_obs_(Eigen::MatrixXf::Zero(observation_size, 1)) {
+      step_obs_(Eigen::MatrixXf::Zero(observation_size, 1)),
+      block_observations_(Eigen::MatrixXf::Zero(observation_size, sac.update_every)) {
   Rng init_rng(seed, kInitStream);
   network_.initialize(params_.data(), init_rng);
   target_ = params_.tail(target_.size());
@@ -68,7 +70,7 @@ void SacAgent::env_step(Environment& env) {
   last_obs_ = result.terminated || result.truncated ? env.reset() : result.observation;
 }
 
-void SacAgent::gradient_step(Regularizer* regularizer, SacUpdateStats& stats) {
+void SacAgent::gradient_step(MethodHooks* hooks, SacUpdateStats& stats) {
   replay_.sample(minibatch_rng_, batch_);
   for (Eigen::Index i = 0; i < noise_.size(); ++i) noise_.data()[i] = static_cast<float>(noise_rng_.normal());
   for (Eigen::Index i = 0; i < next_noise_.size(); ++i) next_noise_.data()[i] = static_cast<float>(noise_rng_.normal());
@@ -77,9 +79,9 @@ void SacAgent::gradient_step(Regularizer* regularizer, SacUpdateStats& stats) {
   const SacLossTerms terms =
       loss_.evaluate(params_.data(), target_.data(), log_alpha_[0], minibatch,
                      {config_.gamma, config_.target_entropy * network_.action_size()}, grads_.data());
-  const bool observes_steps = regularizer != nullptr && regularizer->observes_steps();
+  const bool observes_steps = hooks != nullptr && hooks->observes_steps();
   if (observes_steps) task_grads_ = grads_;
-  if (regularizer != nullptr) regularizer->add_gradient(params_, grads_);
+  if (hooks != nullptr) hooks->add_gradient(params_, grads_);
   const Eigen::Index actor = network_.actor_count(), critics = target_.size();
   const float actor_norm = grads_.head(actor).norm(), critic_norm = grads_.tail(critics).norm();
   if (!std::isfinite(terms.q_loss + terms.actor_loss) || !std::isfinite(actor_norm + critic_norm)) {
@@ -92,8 +94,8 @@ void SacAgent::gradient_step(Regularizer* regularizer, SacUpdateStats& stats) {
   critic_adam_.step(params_.tail(critics), grads_.tail(critics), clip ? clip_scale(critic_norm, max_norm) : 1.0F);
   log_alpha_grad_[0] = static_cast<float>(terms.d_log_alpha);
   alpha_adam_.step(log_alpha_, log_alpha_grad_);
-  if (regularizer != nullptr) regularizer->constrain(params_);
-  if (observes_steps) regularizer->after_step(task_grads_, params_);
+  if (hooks != nullptr) hooks->constrain(params_);
+  if (observes_steps) hooks->after_step(task_grads_, params_);
   // target ← polyak·target + (1 − polyak)·critic, elementwise in float.
   const auto keep = static_cast<float>(config_.polyak), take = 1.0F - keep;
   target_ = keep * target_ + take * params_.tail(critics);
@@ -105,7 +107,22 @@ void SacAgent::gradient_step(Regularizer* regularizer, SacUpdateStats& stats) {
   stats.q_mean += terms.q_mean;
 }
 
-void SacAgent::train_task(Environment& env, long timesteps, Regularizer* regularizer,
+void SacAgent::gradient(const Eigen::VectorXf& parameters, const TransitionBatch& batch, Eigen::VectorXf& out) {
+  const Eigen::Index n = batch.observations.cols();
+  if (n > noise_.cols()) throw std::invalid_argument("SAC: a remembered batch larger than sac.batch_size");
+  for (Eigen::Index i = 0; i < network_.action_size() * n; ++i)
+    noise_.data()[i] = static_cast<float>(noise_rng_.normal());
+  for (Eigen::Index i = 0; i < network_.action_size() * n; ++i) {
+    next_noise_.data()[i] = static_cast<float>(noise_rng_.normal());
+  }
+  const SacMinibatch<float> minibatch{batch.observations,      batch.actions,   batch.rewards,
+                                      batch.next_observations, batch.terminals, noise_.leftCols(n),
+                                      next_noise_.leftCols(n)};
+  reference_loss_.evaluate(parameters.data(), target_.data(), log_alpha_[0], minibatch,
+                           {config_.gamma, config_.target_entropy * network_.action_size()}, out.data());
+}
+
+void SacAgent::train_task(Environment& env, long timesteps, MethodHooks* hooks,
                           const std::function<void(long)>& after_block, bool reset) {
   if (reset) start_task(env);
   const long every = config_.update_every;
@@ -115,14 +132,16 @@ void SacAgent::train_task(Environment& env, long timesteps, Regularizer* regular
     const long block = std::min(every, timesteps - done);  // the task's last block may be short
     for (long k = 0; k < block; ++k) {
       env_step(env);
+      block_observations_.col(k) = step_obs_.col(0);
       // Continual World's schedule: after the step at task step t, if t ≥ update_after and t is a
       // multiple of update_every, update_every gradient steps.
       if (task_steps_ >= config_.update_after && task_steps_ % every == 0) {
-        for (long g = 0; g < every; ++g) gradient_step(regularizer, stats);
+        for (long g = 0; g < every; ++g) gradient_step(hooks, stats);
       }
       ++task_steps_;
     }
     done += block;
+    last_block_ = block;
     // A block before update_after has no gradient step: its losses are blank, not zero.
     const double n = stats.gradient_steps > 0 ? stats.gradient_steps : std::numeric_limits<double>::quiet_NaN();
     for (double* mean : {&stats.q_loss, &stats.actor_loss, &stats.alpha_loss, &stats.entropy, &stats.q_mean})

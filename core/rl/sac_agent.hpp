@@ -16,7 +16,7 @@
 #include "core/nn/adam.hpp"
 #include "core/rl/actor_critic.hpp"
 #include "core/rl/learner.hpp"
-#include "core/rl/regularizer.hpp"
+#include "core/rl/method_hooks.hpp"
 #include "core/rl/replay_buffer.hpp"
 #include "core/rl/sac_config.hpp"
 #include "core/rl/sac_loss.hpp"
@@ -31,7 +31,7 @@ struct SacUpdateStats {
   double alpha = 0;  // after the block
 };
 
-class SacAgent final : public Learner {
+class SacAgent final : public Learner, public TransitionLoss {
  public:
   SacAgent(int observation_size, int action_size, const NetworkConfig& network, const SacConfig& sac,
            std::uint64_t seed);
@@ -52,6 +52,10 @@ class SacAgent final : public Learner {
   float log_alpha() const { return log_alpha_[0]; }
   ReplayBuffer& replay() { return replay_; }
   const ReplayBuffer& replay() const { return replay_; }
+  const ReplayBuffer* replay_buffer() const override { return &replay_; }
+  TransitionLoss* transition_loss() override { return this; }
+  // L_Q + L_π's gradient on `batch` (at most sac.batch_size transitions), noise from the policy-noise stream.
+  void gradient(const Eigen::VectorXf& parameters, const TransitionBatch& batch, Eigen::VectorXf& out) override;
   Adam& actor_optimizer() { return actor_adam_; }
   Adam& critic_optimizer() { return critic_adam_; }
   Adam& alpha_optimizer() { return alpha_adam_; }
@@ -67,14 +71,17 @@ class SacAgent final : public Learner {
   void start_task(Environment& env) override;
   // Trains exactly `timesteps` env steps in blocks of update_every (the last may be shorter),
   // calling `after_update` after each block.
-  void train_task(Environment& env, long timesteps, Regularizer* regularizer,
-                  const std::function<void(long)>& after_update, bool reset = true) override;
+  void train_task(Environment& env, long timesteps, MethodHooks* hooks, const std::function<void(long)>& after_update,
+                  bool reset = true) override;
   long update_steps() const override { return config_.update_every; }
+  Eigen::Ref<const Eigen::MatrixXf> last_observations() const override {
+    return block_observations_.leftCols(last_block_);
+  }
   std::vector<double> update_quantities(double penalty) const override;
   EnvCursor cursor() const override { return {last_obs_, false}; }
   void set_cursor(const EnvCursor& cursor) override { last_obs_ = cursor.observation; }
   // One gradient step on a minibatch of the buffer (public for the tests).
-  void gradient_step(Regularizer* regularizer, SacUpdateStats& stats);
+  void gradient_step(MethodHooks* hooks, SacUpdateStats& stats);
 
   // tanh(μ(s)) for observations (obs × n), or with other parameters of this network.
   Eigen::MatrixXf deterministic_actions(const Eigen::Ref<const Eigen::MatrixXf>& observations) const override;
@@ -99,10 +106,13 @@ class SacAgent final : public Learner {
   Rng action_rng_, minibatch_rng_, noise_rng_, method_rng_;
   ReplayBuffer replay_;
   SacLoss<float> loss_;
+  SacLoss<float> reference_loss_;  // a method's (A-GEM's), so the update's workspaces stay as they were
   TransitionBatch batch_;
   Eigen::MatrixXf noise_, next_noise_;
   MlpWorkspace<float> step_ws_;  // batch of one, for acting
   Eigen::MatrixXf step_obs_;
+  Eigen::MatrixXf block_observations_;  // obs × update_every: what the last block acted on
+  Eigen::Index last_block_ = 0;
   mutable GrowingWorkspace<float> evaluation_ws_;
   const float* last_obs_ = nullptr;
   long task_steps_ = 0;

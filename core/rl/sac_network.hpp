@@ -30,6 +30,7 @@ class SacNetwork final : public PolicyView {
   Eigen::Index critic_offset(int k) const { return actor_count() + k * critic_count(); }
   Eigen::Index parameter_count() const override { return actor_count() + 2 * critic_count(); }
   Eigen::Index policy_count() const override { return actor_count(); }  // the actor: μ and log σ
+  const SacNetwork<float>* sac_network() const override;
 
   // Glorot-uniform weights and zero biases (Keras's Dense defaults, which Continual World uses).
   void initialize(Scalar* params, Rng& rng) const;
@@ -38,6 +39,19 @@ class SacNetwork final : public PolicyView {
   int observation_size_, action_size_;
   Mlp<Scalar> actor_, critic_;
 };
+
+// The actor's Gaussian at states (obs × n), as SAC acts with it: μ and log σ (act × n), log σ
+// clipped to [−20, 2]; `inside` is 1 where the raw log σ is within the clip (its gradient reaches
+// the actor) and 0 where the clip holds. The activations stay in `ws` for a backward pass.
+struct SacGaussian {
+  Eigen::MatrixXf mean, log_std, inside;
+};
+SacGaussian sac_gaussian(const SacNetwork<float>& network, const float* params,
+                         const Eigen::Ref<const Eigen::MatrixXf>& states, MlpWorkspace<float>& ws);
+
+// [observations; actions], column by column: a critic's input.
+Eigen::MatrixXf critic_inputs(const Eigen::Ref<const Eigen::MatrixXf>& observations,
+                              const Eigen::Ref<const Eigen::MatrixXf>& actions);
 
 extern template class SacNetwork<float>;
 extern template class SacNetwork<double>;

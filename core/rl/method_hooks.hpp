@@ -1,10 +1,12 @@
 #pragma once
-// What a continual-learning method adds to PPO: a penalty on the parameters, its gradient
-// (added to the PPO gradient before clipping), hooks at the start and end of each task, and,
-// for methods that integrate along the training path (SI), each optimizer step.
-// PPO's update calls only this interface, so it does not know which method runs; it lives
-// here, with the PPO that calls it, and the methods of core/cl/ implement it (core/rl/
-// includes nothing of core/cl/).
+// A continual-learning method's hooks into a learner's update: a penalty on the parameters and
+// its gradient term (or another reshaping of the update's gradient, as A-GEM's projection),
+// parameters written back after each optimizer step (PackNet's frozen weights), calls at the
+// start and end of each task and after each update, and, for methods that integrate along the
+// training path (SI), each optimizer step. PPO's and SAC's updates call only this interface, so
+// they do not know which method runs; it lives here, with the learners that call it, and the
+// methods of core/cl/ implement it (core/rl/ includes nothing of core/cl/). docs/architecture.md
+// lists when each hook is called.
 #include <Eigen/Dense>
 #include <string>
 #include <vector>
@@ -12,16 +14,32 @@
 #include "core/common/rng.hpp"
 #include "core/rl/actor_critic.hpp"
 #include "core/rl/policy_view.hpp"
+#include "core/rl/replay_buffer.hpp"
 #include "core/rl/rollout_buffer.hpp"
 
 namespace otec {
 
+// The learner's own loss on transitions a method remembers: SAC's gradient of L_Q + L_π (the
+// flat layout) at `parameters`, its current targets and α, ã and ã′ drawn from its own noise
+// stream. What A-GEM's reference gradient is on SAC, as Continual World's AGEM_SAC.
+class TransitionLoss {
+ public:
+  virtual void gradient(const Eigen::VectorXf& parameters, const TransitionBatch& batch, Eigen::VectorXf& out) = 0;
+
+ protected:
+  TransitionLoss() = default;
+  TransitionLoss(const TransitionLoss&) = default;
+  TransitionLoss& operator=(const TransitionLoss&) = default;
+  ~TransitionLoss() = default;
+};
+
 // What a method may look at when a task starts.
 struct TaskStart {
-  const PolicyView& network;          // the learner's networks (PPO's ActorCritic, SAC's SacNetwork)
-  const Eigen::VectorXf& parameters;  // what the task's training starts from
-  std::size_t task = 0;               // its position in the training order
-  std::size_t tasks = 1;              // the training order's length
+  const PolicyView& network;                  // the learner's networks (PPO's ActorCritic, SAC's SacNetwork)
+  const Eigen::VectorXf& parameters;          // what the task's training starts from
+  std::size_t task = 0;                       // its position in the training order
+  std::size_t tasks = 1;                      // the training order's length
+  TransitionLoss* transition_loss = nullptr;  // SAC's loss on remembered transitions (PPO: none)
 };
 
 // What a method may look at when a task ends.
@@ -29,8 +47,16 @@ struct TaskEnd {
   const PolicyView& network;
   const Eigen::VectorXf& parameters;
   const Eigen::MatrixXf& final_rollout_states;   // observations × n_steps of PPO's last rollout (SAC: none)
-  Rng& rng;                                      // for a ~ π(·|s) in the Fisher
+  Rng& rng;                                      // for a ~ π(·|s) in the Fisher, and draws from `replay`
   const RolloutBuffer* final_rollout = nullptr;  // PPO's whole last rollout, advantages included
+  const ReplayBuffer* replay = nullptr;          // SAC's replay buffer, which its methods sample the task from
+};
+
+// What a method may look at after each update: its env steps (a PPO rollout, a SAC block) and
+// PPO's rollout (null on SAC).
+struct UpdateSeen {
+  long env_steps = 0;
+  const RolloutBuffer* rollout = nullptr;
 };
 
 // One vector of a method's state (importance, anchor, running sums, memories), for checkpoints.
@@ -39,9 +65,9 @@ struct NamedVector {
   Eigen::VectorXf values;
 };
 
-class Regularizer {
+class MethodHooks {
  public:
-  virtual ~Regularizer() = default;
+  virtual ~MethodHooks() = default;
   virtual double penalty(const Eigen::Ref<const Eigen::VectorXf>& parameters) const = 0;
   // Adds the method's term to a minibatch's gradient, which holds PPO's own gradient already
   // (so a method may also reshape it, as A-GEM's projection does).
@@ -52,9 +78,8 @@ class Regularizer {
   // A run resumed from a checkpoint between two consolidations (restore() done): continue the
   // current segment from `task.parameters` without starting a new one.
   virtual void resume(const TaskStart& /*task*/) {}
-  // After each rollout's update, with its observations, actions, log-probabilities and
-  // advantages (the methods that sample the whole task take their columns here).
-  virtual void observe_rollout(const RolloutBuffer& /*rollout*/) {}
+  // After each update (the methods that sample the whole task take PPO's rollout's columns here).
+  virtual void after_update(const UpdateSeen& /*update*/) {}
   // After every optimizer step, after each rollout and at each task's end before end_task: a
   // method that holds parameters fixed (PackNet) writes them back here.
   virtual void constrain(Eigen::VectorXf& /*parameters*/) {}
