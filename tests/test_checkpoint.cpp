@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <cstring>
 
+#include "core/cl/quadratic_penalty.hpp"
 #include "core/common/errors.hpp"
 #include "core/experiment/checkpoint_eval.hpp"
 #include "core/experiment/sweep.hpp"
@@ -50,6 +51,7 @@ TEST_CASE("checkpoint write → read → evaluate is identical", "[experiment][c
   for (std::size_t i = 0; i < back.method_state.size(); ++i) {
     CHECK(back.method_state[i].name == (i == 6 ? "ewc_sample_layout" : i % 2 == 0 ? "ewc_fisher" : "ewc_anchor"));
     CHECK(back.method_state[i].values == original.method_state[i].values);
+    CHECK(back.method_state[i].counts == original.method_state[i].counts);
   }
   CHECK(back.regime_names == std::vector<std::string>{"T1", "T2", "T3", "T4"});
   CHECK(back.standardization[1].mean == data.regimes[1].standardization.mean);
@@ -109,4 +111,29 @@ TEST_CASE("checkpoints of another format version, shape or a damaged file are in
   sst.time = {0};
   otec::test::write_synthetic_sst(sst);
   CHECK_THROWS_WITH(read_checkpoint(sst.path), Catch::Contains("not a readable otec-crl checkpoint"));
+}
+
+TEST_CASE("a method's counts stay integers in a checkpoint, exact past a float's 2^24", "[experiment][checkpoint]") {
+  TempDir dir;
+  const Config config = load_config(std::string(OTEC_SOURCE_DIR) + "/configs/smoke.yaml");
+  const ExperimentData data = prepare_experiment(config);
+  Checkpoint written;
+  RunObserver observer;
+  observer.task_done = [&](const TaskSnapshot& t) { written = make_checkpoint(t, data, resolved_config_yaml(config)); };
+  const RunSpec spec{"ppo_packnet", 0, 5};
+  const auto packnet = make_method_hooks(spec, config);
+  run_protocol(config, data, spec, {0}, packnet.get(), observer);
+  // A task's env steps beyond what a float holds exactly (2²⁴ + 1 is the first it cannot).
+  constexpr std::int64_t kSteps = (std::int64_t{1} << 24) + 1;
+  for (NamedVector& v : written.method_state) {
+    if (v.name == "packnet_layout") v.counts[1] = kSteps;
+  }
+  CheckpointWriter(dir.path()).write(written);
+  const Checkpoint back = read_checkpoint(dir.path() / "ppo_packnet_l0_s5" / "after_T1.nc");
+  REQUIRE(back.method_state.size() == written.method_state.size());
+  CHECK(state_counts(back.method_state, "packnet_layout") == state_counts(written.method_state, "packnet_layout"));
+  CHECK(state_counts(back.method_state, "packnet_layout")[1] == kSteps);
+  const auto restored = make_method_hooks(spec, config);
+  restored->restore(back.method_state);
+  CHECK(state_counts(restored->state(), "packnet_layout")[1] == kSteps);
 }

@@ -313,6 +313,7 @@ TEST_CASE("every method's table entry builds what its kind needs, and its state 
   for (std::size_t i = 0; i < state.size(); ++i) {
     CHECK(again[i].name == state[i].name);
     CHECK(again[i].values == state[i].values);
+    CHECK(again[i].counts == state[i].counts);
   }
   const ActorCritic<float> ppo_net(4, config.network, kActionSize);
   SacAgent sac(4, kActionSize, config.network, config.sac, 3);

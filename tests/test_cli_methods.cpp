@@ -337,3 +337,20 @@ TEST_CASE("configs/methods.yaml reproduces the committed results/methods byte fo
                                       {std::begin(otec::test::kResultFiles), std::end(otec::test::kResultFiles)},
                                       "regenerate with scripts/compare_methods.sh");
 }
+
+TEST_CASE("one SAC run of configs/sac_comparison.yaml reproduces its rows of the committed results/sac_comparison",
+          "[paper][cli][methods][sac]") {
+  TempDir dir;
+  const std::string config = std::string(OTEC_SOURCE_DIR) + "/configs/sac_comparison.yaml";
+  const fs::path committed = std::string(OTEC_SOURCE_DIR) + "/results/sac_comparison";
+  REQUIRE(run_cli("-q train " + config + " --methods sac_ewc --seeds 42 --out " + dir.file("sac")).status == 0);
+  for (const char* file : {"rewards.csv", "learning_curves.csv"}) {
+    std::vector<std::string> theirs;
+    for (const auto& row : lines(slurp(committed / file))) {
+      if (row.rfind("sac_ewc,30,42,", 0) == 0 || row.rfind("method,", 0) == 0) theirs.push_back(row);
+    }
+    otec::test::check_rows_against_committed(
+        lines(slurp(dir.path() / "sac" / file)), theirs,
+        (committed / file).string() + " (regenerate with scripts/compare_learners.sh if a change is intended)");
+  }
+}

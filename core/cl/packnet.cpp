@@ -126,21 +126,19 @@ Eigen::VectorXf PackNet::task_parameters(std::size_t slot, const Eigen::VectorXf
 std::vector<NamedVector> PackNet::state() const {
   if (owner_.size() == 0) return {};
   // The tasks packed, and where the task under way stands (a checkpoint within it): its steps so
-  // far (exact in a float below 2²⁴) and whether it is pruned yet.
-  Eigen::VectorXf layout(3);
-  layout << static_cast<float>(slot_), static_cast<float>(steps_), pruned_ ? 1.0F : 0.0F;
-  return {{"packnet_owner", owner_}, {"packnet_layout", layout}};
+  // far and whether it is pruned yet.
+  return {{"packnet_owner", owner_}, NamedVector::of_counts("packnet_layout", {slot_, steps_, pruned_ ? 1 : 0})};
 }
 
 void PackNet::restore(const std::vector<NamedVector>& state) {
   if (state.empty()) return;
   owner_ = state_vector(state, "packnet_owner");
-  const Eigen::VectorXf& layout = state_vector(state, "packnet_layout");
+  const std::vector<std::int64_t>& layout = state_counts(state, "packnet_layout");
   // One entry in the checkpoints written before those within a task.
   if (layout.size() != 1 && layout.size() != 3) throw InputError("checkpoint: packnet_layout has the wrong size");
   slot_ = static_cast<int>(layout[0]);
   steps_ = layout.size() == 3 ? static_cast<long>(layout[1]) : 0;
-  pruned_ = layout.size() == 3 && layout[2] != 0.0F;
+  pruned_ = layout.size() == 3 && layout[2] != 0;
 }
 
 }  // namespace otec

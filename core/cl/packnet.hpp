@@ -32,7 +32,8 @@ class PackNet final : public MethodHooks {
   void end_task(const TaskEnd& task) override;
   bool task_aware() const override { return true; }
   Eigen::VectorXf task_parameters(std::size_t slot, const Eigen::VectorXf& parameters) const override;
-  // packnet_owner (per parameter: 0 free, s + 1 kept by task s) and packnet_layout = [tasks done].
+  // packnet_owner (per parameter: 0 free, s + 1 kept by task s) and the counts packnet_layout =
+  // [tasks done, the task's env steps so far, pruned yet (0 or 1)].
   std::vector<NamedVector> state() const override;
   void restore(const std::vector<NamedVector>& state) override;
 

@@ -52,4 +52,11 @@ const Eigen::VectorXf& state_vector(const std::vector<NamedVector>& state, const
   throw InputError("checkpoint: the method's state has no '" + name + "' vector");
 }
 
+const std::vector<std::int64_t>& state_counts(const std::vector<NamedVector>& state, const std::string& name) {
+  for (const auto& v : state) {
+    if (v.name == name) return v.counts;
+  }
+  throw InputError("checkpoint: the method's state has no '" + name + "' counts");
+}
+
 }  // namespace otec

@@ -42,7 +42,8 @@ class QuadraticPenalty : public MethodHooks {
   Eigen::VectorXf importance_, anchor_;
 };
 
-// The vector called `name` in `state`; throws InputError naming it when it is missing.
+// The vector or the counts called `name` in `state`; throw InputError naming it when it is missing.
 const Eigen::VectorXf& state_vector(const std::vector<NamedVector>& state, const std::string& name);
+const std::vector<std::int64_t>& state_counts(const std::vector<NamedVector>& state, const std::string& name);
 
 }  // namespace otec

@@ -30,17 +30,15 @@ void ReplayMemory::draw(Eigen::Index batch, Eigen::MatrixXf& out) {
 
 std::vector<NamedVector> ReplayMemory::state(const std::string& name) const {
   if (empty()) return {};
-  const Eigen::Vector3f layout(static_cast<float>(data_.rows()), static_cast<float>(tasks_),
-                               static_cast<float>(draws_));
   return {{name + "_memory", Eigen::Map<const Eigen::VectorXf>(data_.data(), data_.size())},
-          {name + "_layout", layout}};
+          NamedVector::of_counts(name + "_layout", {data_.rows(), tasks_, draws_})};
 }
 
 void ReplayMemory::restore(const std::vector<NamedVector>& state, const std::string& name) {
   const bool present =
       std::any_of(state.begin(), state.end(), [&](const NamedVector& v) { return v.name == name + "_layout"; });
   if (!present) return;
-  const Eigen::VectorXf& layout = state_vector(state, name + "_layout");
+  const std::vector<std::int64_t>& layout = state_counts(state, name + "_layout");
   const Eigen::VectorXf& flat = state_vector(state, name + "_memory");
   const auto rows = layout.size() == 3 ? static_cast<Eigen::Index>(layout[0]) : 0;
   if (rows <= 0 || flat.size() % rows != 0) throw InputError("checkpoint: memory '" + name + "' has the wrong size");

@@ -31,7 +31,7 @@ class ReplayMemory {
   int tasks() const { return tasks_; }
 
   // For checkpoints: <name>_memory, the samples as one flat vector (column-major), and
-  // <name>_layout = [rows, tasks, draws since start_task]; none while empty. restore() puts
+  // the counts <name>_layout = [rows, tasks, draws since start_task]; none while empty. restore() puts
   // the minibatch stream back where it stood (a run resumed between consolidations).
   std::vector<NamedVector> state(const std::string& name) const;
   void restore(const std::vector<NamedVector>& state, const std::string& name);

@@ -56,9 +56,7 @@ Eigen::MatrixXf TaskSample::columns(const Eigen::Ref<const Eigen::MatrixXf>& fin
 
 std::vector<NamedVector> TaskSample::state(const std::string& name) const {
   if (mode_ != TaskSampleMode::reservoir || segments_ == 0) return {};
-  const Eigen::Vector3f layout(static_cast<float>(kept_.rows()), static_cast<float>(segments_),
-                               static_cast<float>(seen_));
-  std::vector<NamedVector> state{{name + "_sample_layout", layout}};
+  std::vector<NamedVector> state{NamedVector::of_counts(name + "_sample_layout", {kept_.rows(), segments_, seen_})};
   // Between segments nothing is kept (and a NetCDF dimension cannot have length 0).
   if (kept_.size() > 0)
     state.push_back({name + "_sample", Eigen::Map<const Eigen::VectorXf>(kept_.data(), kept_.size())});
@@ -69,7 +67,7 @@ void TaskSample::restore(const std::vector<NamedVector>& state, const std::strin
   const bool present =
       std::any_of(state.begin(), state.end(), [&](const NamedVector& v) { return v.name == name + "_sample_layout"; });
   if (mode_ != TaskSampleMode::reservoir || !present) return;
-  const Eigen::VectorXf& layout = state_vector(state, name + "_sample_layout");
+  const std::vector<std::int64_t>& layout = state_counts(state, name + "_sample_layout");
   const auto rows = layout.size() == 3 ? static_cast<Eigen::Index>(layout[0]) : -1;
   const auto seen = layout.size() == 3 ? static_cast<long>(layout[2]) : -1;
   const Eigen::Index expected_columns = std::min<Eigen::Index>(capacity_, seen);

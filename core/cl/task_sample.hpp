@@ -47,7 +47,7 @@ class TaskSample {
   Eigen::Index capacity() const { return capacity_; }
   long seen() const { return seen_; }
 
-  // For checkpoints: <name>_sample_layout = [rows, segments started, columns seen] and, while a
+  // For checkpoints: the counts <name>_sample_layout = [rows, segments started, columns seen] and, while a
   // segment keeps columns, <name>_sample (them, column-major); restore() puts the stream back where it stood by
   // replaying its draws. Nothing in the final_rollout mode or before the first segment.
   std::vector<NamedVector> state(const std::string& name) const;

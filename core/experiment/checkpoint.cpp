@@ -219,9 +219,11 @@ void read_learner_state(const Reader& in, Checkpoint& c) {
     c.learner_state.generators.emplace_back(name, in.text("rng_" + name));
 }
 
-// The method hooks' state() vectors: EWC's pairs (ewc_fisher, ewc_anchor) as the rows of the two
-// matrices `fisher` and `anchor` (anchor × parameter, present and empty for every other
-// method), every other vector as `cl_<name>`, on the parameter axis when it has that length.
+// The method hooks' state(): EWC's pairs (ewc_fisher, ewc_anchor) as the rows of the two matrices
+// `fisher` and `anchor` (anchor × parameter, present and empty for every other method), every
+// other float vector as `cl_<name>` (on the parameter axis when it has that length), named in the
+// attribute method_state, and the counts as 64-bit integer variables `cl_<name>`, named in
+// method_counts.
 void write_method_state(Writer& nc, const Checkpoint& c) {
   const auto params = static_cast<Eigen::Index>(c.parameters.size());
   std::vector<const NamedVector*> fisher, anchor, other;
@@ -246,15 +248,23 @@ void write_method_state(Writer& nc, const Checkpoint& c) {
     for (std::size_t a = 0; a < rows->size(); ++a) columns.col(static_cast<Eigen::Index>(a)) = (*rows)[a]->values;
     nc.put(v, columns.data());  // column-major (params × anchors) = row-major (anchors × params)
   }
-  std::vector<std::string> names;
+  std::vector<std::string> names, counts;
   for (const NamedVector* v : other) {
     const std::string name = "cl_" + v->name;
+    if (!v->counts.empty()) {
+      const std::vector<long long> values(v->counts.begin(), v->counts.end());
+      const int dim = nc.dim(name + "_length", values.size());
+      nc.put(nc.var(name, NC_INT64, {dim}, "continual-learning method state (counts): " + v->name), values.data());
+      counts.push_back(v->name);
+      continue;
+    }
     const int dim =
         v->values.size() == params ? axis : nc.dim(name + "_length", static_cast<std::size_t>(v->values.size()));
     nc.put(nc.var(name, NC_FLOAT, {dim}, "continual-learning method state: " + v->name), v->values.data());
     names.push_back(v->name);
   }
   nc.text("method_state", join(names, ","));
+  nc.text("method_counts", join(counts, ","));
 }
 
 void read_method_state(const Reader& in, Checkpoint& c) {
@@ -265,9 +275,19 @@ void read_method_state(const Reader& in, Checkpoint& c) {
     c.method_state.push_back({kEwcFisherName, to_floats(fisher.data() + offset, n)});
     c.method_state.push_back({kEwcAnchorName, to_floats(anchor.data() + offset, n)});
   }
+  // Before method_counts, a method's counts (its *_layout entries) were float vectors among the others.
+  const bool counts_apart = in.has_text_attribute("method_counts");
   for (const auto& name : split_names(in.optional_text("method_state"))) {
     const std::vector<double> values = in.doubles("cl_" + name);
-    c.method_state.push_back({name, to_floats(values.data(), values.size())});
+    if (!counts_apart && name.ends_with("_layout")) {
+      c.method_state.push_back(NamedVector::of_counts(name, {values.begin(), values.end()}));
+    } else {
+      c.method_state.push_back({name, to_floats(values.data(), values.size())});
+    }
+  }
+  for (const auto& name : split_names(in.optional_text("method_counts"))) {
+    const std::vector<long long> values = in.int64s("cl_" + name);
+    c.method_state.push_back(NamedVector::of_counts(name, {values.begin(), values.end()}));
   }
 }
 

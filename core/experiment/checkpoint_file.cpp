@@ -112,6 +112,16 @@ Eigen::VectorXf CheckpointFileReader::floats(const std::string& name, Eigen::Ind
   return Eigen::Map<const Eigen::VectorXd>(values.data(), expected).cast<float>();
 }
 
+std::vector<long long> CheckpointFileReader::int64s(const std::string& name) const {
+  const auto id = file_.find_variable(name);
+  if (!id) fail("variable " + name + " missing");
+  std::size_t length = 1;
+  for (const auto& d : file_.variable_dimensions(*id)) length *= d.length;
+  std::vector<long long> values(length);
+  if (nc_get_var_longlong(file_.id(), *id, values.data()) != NC_NOERR) fail("variable " + name + " unreadable");
+  return values;
+}
+
 std::vector<double> CheckpointFileReader::doubles(const std::string& name) const {
   const auto id = file_.find_variable(name);
   if (!id) fail("variable " + name + " missing");

@@ -55,10 +55,12 @@ class CheckpointFileReader {
   std::string optional_text(const std::string& name) const;
   bool has_variable(const std::string& name) const { return file_.find_variable(name).has_value(); }
   bool has_attribute(const std::string& name) const { return file_.numeric_attribute(NC_GLOBAL, name).has_value(); }
+  bool has_text_attribute(const std::string& name) const { return file_.text_attribute(NC_GLOBAL, name).has_value(); }
   // A character variable's text; "" when absent.
   std::string optional_text_variable(const std::string& name) const;
   Eigen::VectorXf floats(const std::string& name, Eigen::Index expected) const;
   std::vector<double> doubles(const std::string& name) const;
+  std::vector<long long> int64s(const std::string& name) const;  // an integer variable's values, exactly
 
  private:
   std::string path_;

@@ -184,6 +184,19 @@ std::vector<SignificanceRow> significance_tests(const ResultSet& set) {
     }
   }
   correct(rows, pairs);
+  // Each method on SAC against the same method on PPO (sac_ewc against ppo_ewc, sac against ppo):
+  // which base learner the method does better on, Holm-corrected over these pairs alone.
+  const std::size_t learners = rows.size();
+  for (const auto& [name, member] : metrics) {
+    for (const MethodRuns* g : ranked) {
+      if (method_info(g->method).learner != LearnerKind::sac) continue;
+      const std::string counterpart = "ppo" + g->method.substr(3);
+      const auto on_ppo =
+          std::find_if(groups.begin(), groups.end(), [&](const MethodRuns& m) { return m.method == counterpart; });
+      if (on_ppo != groups.end()) rows.push_back(test("sac_vs_ppo", name, *g, *on_ppo, member));
+    }
+  }
+  correct(rows, learners);
   return rows;
 }
 

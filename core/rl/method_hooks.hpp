@@ -8,7 +8,9 @@
 // methods of core/cl/ implement it (core/rl/ includes nothing of core/cl/). docs/architecture.md
 // lists when each hook is called.
 #include <Eigen/Dense>
+#include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/common/rng.hpp"
@@ -59,10 +61,20 @@ struct UpdateSeen {
   const RolloutBuffer* rollout = nullptr;
 };
 
-// One vector of a method's state (importance, anchor, running sums, memories), for checkpoints.
+// One entry of a method's state, for checkpoints: a float vector (importance, anchor, running
+// sums, memories) or, for counts (rows, tasks, draws, env steps), integers, exact at any size.
 struct NamedVector {
+  NamedVector() = default;
+  NamedVector(std::string entry, Eigen::VectorXf floats) : name(std::move(entry)), values(std::move(floats)) {}
+  static NamedVector of_counts(std::string entry, std::vector<std::int64_t> integers) {
+    NamedVector v;
+    v.name = std::move(entry);
+    v.counts = std::move(integers);
+    return v;
+  }
   std::string name;
   Eigen::VectorXf values;
+  std::vector<std::int64_t> counts;  // a count entry's integers (its `values` then empty)
 };
 
 class MethodHooks {
