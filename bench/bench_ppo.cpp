@@ -75,7 +75,7 @@ void BM_SecondTask(benchmark::State& state) {
   PpoAgent first(4, kActionSize, config.network, config.ppo, 42);
   OtecEnv t1(paper_data().train[0], config.env);
   first.train_task(t1, config.experiment.timesteps_per_task, nullptr, [](long) {});
-  Ewc ewc(5000.0, config.ewc);
+  Ewc ewc(5000.0, settings<EwcConfig>(config, "ewc"));
   ewc.end_task({first.network(), first.parameters(), first.buffer().observations, first.fisher_rng()});
   double steps = 0;
   for (auto _ : state) {
@@ -157,7 +157,7 @@ void BM_ProtocolRun(benchmark::State& state) {
   const RunSpec spec{"ppo_ewc", 5000.0, 42};
   double steps = 0;
   for (auto _ : state) {
-    Ewc hooks(spec.lambda, config.ewc);
+    Ewc hooks(spec.lambda, settings<EwcConfig>(config, "ewc"));
     const RunResult run = run_protocol(config, data, spec, tasks, &hooks, {});
     if (!run.complete()) state.SkipWithError(run.error.c_str());
     steps += static_cast<double>(run.run_steps);

@@ -426,13 +426,14 @@ TEST_CASE("A-GEM inside PPO: the projected gradient agrees with its memory's ref
   const Config config = load_config(kSmoke, {"experiment.timesteps_per_task=64"});
   const ExperimentData data = prepare_experiment(config);
   PpoAgent agent(4, kActionSize, config.network, config.ppo, 5);
-  Agem agem(config.agem, config.ppo, 5);
+  Agem agem(settings<AgemConfig>(config, "agem"), config.ppo, 5);
   OtecEnv env(data.train[0], config.env);
   agem.start_task({agent.network(), agent.parameters()});
   agent.train_task(env, 64, &agem, nullptr);
   agem.end_task(
       {agent.network(), agent.parameters(), agent.buffer().observations, agent.fisher_rng(), &agent.buffer()});
-  CHECK(agem.memory().size() == std::min<Eigen::Index>(config.agem.memory_per_task, config.ppo.n_steps));
+  CHECK(agem.memory().size() ==
+        std::min<Eigen::Index>(settings<AgemConfig>(config, "agem").memory_per_task, config.ppo.n_steps));
   agem.start_task({agent.network(), agent.parameters()});
   const int projected = test::projected_gradients(agem, agent.parameters(), 20, [&](const Eigen::VectorXf& ref) {
     CHECK(ref.tail(ref.size() - agent.network().policy_count()).isZero());  // the actor's loss alone

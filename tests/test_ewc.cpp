@@ -127,7 +127,7 @@ TEST_CASE("PPO+EWC with λ = 0 is the PPO baseline bit for bit", "[cl][ewc][dete
   keep_ppo.task_done = [&](const TaskSnapshot& t) { ppo_params = t.agent.parameters(); };
   keep_ewc.task_done = [&](const TaskSnapshot& t) { ewc_params = t.agent.parameters(); };
   const RunResult ppo = run_protocol(config, data, {"ppo", 0, 7}, tasks, nullptr, keep_ppo);
-  Ewc ewc(0.0, config.ewc);
+  Ewc ewc(0.0, settings<EwcConfig>(config, "ewc"));
   const RunResult zero = run_protocol(config, data, {"ppo_ewc", 0, 7}, tasks, &ewc, keep_ewc);
   CHECK(ppo.rewards == zero.rewards);
   REQUIRE(ppo_params.size() == ewc_params.size());

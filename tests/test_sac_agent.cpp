@@ -7,6 +7,7 @@
 
 #include "core/cl/agem_sac.hpp"
 #include "core/cl/ewc.hpp"
+#include "core/cl/l2.hpp"
 #include "core/cl/quadratic_penalty.hpp"
 #include "core/experiment/method_table.hpp"
 #include "core/experiment/protocol.hpp"
@@ -154,7 +155,7 @@ TEST_CASE("on SAC, L2 holds the actor at its anchor and leaves the critics free 
   // How far the actor and the critics move over the second task, at strength λ.
   const auto drift = [&](const std::string& method, double lambda, bool critics_too) {
     Config c = config;
-    c.l2.regularize_critic = critics_too;
+    settings<L2Config>(c, "l2").regularize_critic = critics_too;
     std::vector<Eigen::VectorXf> after;
     RunObserver observer;
     observer.task_done = [&after](const TaskSnapshot& s) { after.push_back(s.agent.parameters()); };
@@ -233,13 +234,13 @@ TEST_CASE("A-GEM on SAC: its reference is SAC's loss gradient on remembered tran
   const Config config = small_sac_config();
   const ExperimentData data = prepare_experiment(config);
   SacAgent agent(4, kActionSize, config.network, config.sac, 5);
-  SacAgem agem(config.agem, config.sac.batch_size, 5);
+  SacAgem agem(settings<AgemConfig>(config, "agem"), config.sac.batch_size, 5);
   OtecEnv env(data.train[0], config.env);
   agem.start_task({agent.policy_view(), agent.parameters(), 0, 2, agent.transition_loss()});
   agent.train_task(env, 60, &agem, nullptr);
   static const Eigen::MatrixXf kNoStates;
   agem.end_task({agent.policy_view(), agent.parameters(), kNoStates, agent.method_rng(), nullptr, &agent.replay()});
-  CHECK(agem.memory().size() == config.agem.memory_per_task);
+  CHECK(agem.memory().size() == settings<AgemConfig>(config, "agem").memory_per_task);
   CHECK(agem.memory().data().rows() == 2 * 4 + kActionSize + 2);  // s, a, r, s′, terminal
   agem.start_task({agent.policy_view(), agent.parameters(), 1, 2, agent.transition_loss()});
   const int projected = test::projected_gradients(agem, agent.parameters(), 20, [&](const Eigen::VectorXf& ref) {

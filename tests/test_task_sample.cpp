@@ -216,7 +216,7 @@ TEST_CASE("A-GEM's reference gradient is ∇ of the actor's PPO loss on the memo
   const Config config = load_config(kSmoke, {"experiment.timesteps_per_task=64"});
   const ExperimentData data = prepare_experiment(config);
   PpoAgent agent(4, kActionSize, config.network, config.ppo, 5);
-  Agem agem(config.agem, config.ppo, 5);
+  Agem agem(settings<AgemConfig>(config, "agem"), config.ppo, 5);
   OtecEnv env(data.train[0], config.env);
   agem.start_task({agent.network(), agent.parameters()});
   agent.train_task(env, 64, &agem, nullptr);

@@ -10,14 +10,25 @@
 #include <cstdint>
 #include <optional>
 
-#include "core/cl/method_configs.hpp"
 #include "core/cl/replay_memory.hpp"
 #include "core/cl/task_sample.hpp"
+#include "core/common/config_schema.hpp"
 #include "core/rl/method_hooks.hpp"
 #include "core/rl/ppo_config.hpp"
 #include "core/rl/ppo_loss.hpp"
 
 namespace otec {
+
+// `agem`: A-GEM, the PPO gradient projected so it does not raise the actor's loss on a memory minibatch.
+struct AgemConfig {
+  int memory_per_task = 256;  // transitions kept of each task (cl.task_sample)
+};
+
+inline void describe(ConfigVisitor& v, AgemConfig& c) {
+  v.field({"memory_per_task", &c.memory_per_task,
+           "transitions (s, a, log π, advantage) kept of each task as cl.task_sample says (final_rollout: at most "
+           "ppo.n_steps)"});
+}
 
 // The cap on log π − log π_old in the reference loss: transitions of earlier tasks under a
 // policy that has moved since can have ratios beyond a float's range (e^88).

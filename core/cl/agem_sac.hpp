@@ -8,7 +8,7 @@
 #include <Eigen/Dense>
 #include <cstdint>
 
-#include "core/cl/method_configs.hpp"
+#include "core/cl/agem.hpp"
 #include "core/cl/replay_memory.hpp"
 #include "core/rl/method_hooks.hpp"
 

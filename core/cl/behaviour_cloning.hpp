@@ -11,14 +11,36 @@
 #include <Eigen/Dense>
 #include <cstdint>
 #include <optional>
+#include <string>
 
-#include "core/cl/method_configs.hpp"
 #include "core/cl/replay_memory.hpp"
 #include "core/cl/task_sample.hpp"
+#include "core/common/config_schema.hpp"
 #include "core/rl/method_hooks.hpp"
 #include "core/rl/sac_network.hpp"
 
 namespace otec {
+
+// `bc`: behaviour-cloning replay, λ·mean over a memory minibatch of a distance between the policy
+// and the one each state's task ended with.
+struct BcConfig {
+  double lambda = 0.01;       // strength λ
+  int memory_per_task = 256;  // states kept of each task (cl.task_sample), with the actor's outputs then
+  std::string loss = "mse";  // mse: ‖μ − μ*‖² + ‖log σ − log σ*‖² | kl: KL(π* ‖ π) of the Gaussians (ClonEx's)
+};
+
+inline void describe(ConfigVisitor& v, BcConfig& c) {
+  v.field({"lambda", &c.lambda, "strength λ of ppo_bc when experiment.lambda is empty"});
+  v.field({"memory_per_task", &c.memory_per_task,
+           "states kept of each task as cl.task_sample says, with the actor's μ and log σ then (final_rollout: at "
+           "most ppo.n_steps)"});
+  v.field({"loss",
+           &c.loss,
+           "the distance to the remembered policy: mse (‖μ − μ*‖² + ‖log σ − log σ*‖²) or kl (KL(π* ‖ π) of the "
+           "Gaussians, as ClonEx)",
+           false,
+           {"mse", "kl"}});
+}
 
 enum class CloningLoss { mse, kl };
 

@@ -5,6 +5,21 @@
 
 namespace otec {
 
+// `online_ewc`: EWC with one running Fisher F ← γ·F + F_k (Progress & Compress).
+struct OnlineEwcConfig {
+  double lambda = 10.0;                  // strength λ
+  double decay = 0.9;                    // γ
+  bool regularize_critic = false;        // also anchor the critic, importance (∂V/∂φ)²
+  std::string estimate = "monte_carlo";  // monte_carlo | analytic, as ewc.estimate
+};
+
+inline void describe(ConfigVisitor& v, OnlineEwcConfig& c) {
+  v.field({"lambda", &c.lambda, "strength λ of ppo_online_ewc when experiment.lambda is empty"});
+  v.field({"decay", &c.decay, "γ of the running Fisher F ← γF + F_k, in [0, 1]"});
+  v.field({"regularize_critic", &c.regularize_critic, "also anchor the critic, with importance (∂V/∂φ)²"});
+  v.field({"estimate", &c.estimate, "the Fisher per state, as ewc.estimate", false, {"monte_carlo", "analytic"}});
+}
+
 // `ewc`: Elastic Weight Consolidation (paper §3.8, Eq. 11–12). A non-empty
 // `experiment.lambda` (or --lambda) replaces `lambda`, so a sweep shares one config.
 struct EwcConfig {

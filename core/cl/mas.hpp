@@ -6,12 +6,23 @@
 // λ·Σ Ω_i (θ_i − θ*_i)² toward the parameters after the latest task.
 #include <Eigen/Dense>
 
-#include "core/cl/method_configs.hpp"
 #include "core/cl/quadratic_penalty.hpp"
 #include "core/cl/task_sample.hpp"
+#include "core/common/config_schema.hpp"
 #include "core/rl/sac_network.hpp"
 
 namespace otec {
+
+// `mas`: Memory Aware Synapses, Ω = mean over states of |∂(‖μ(s)‖² + ‖log σ‖²)/∂θ|, summed over tasks.
+struct MasConfig {
+  double lambda = 1.0;             // strength λ
+  bool regularize_critic = false;  // also anchor the critic, importance |∂V²/∂φ|
+};
+
+inline void describe(ConfigVisitor& v, MasConfig& c) {
+  v.field({"lambda", &c.lambda, "strength λ of ppo_mas when experiment.lambda is empty"});
+  v.field({"regularize_critic", &c.regularize_critic, "also anchor the critic, with importance |∂V²/∂φ|"});
+}
 
 // One task's Ω over the whole parameter vector (zeros past the regularized parameters): per
 // layer one GEMM on |Δ| and |A|.

@@ -13,10 +13,22 @@
 #include <Eigen/Dense>
 #include <vector>
 
-#include "core/cl/method_configs.hpp"
+#include "core/common/config_schema.hpp"
 #include "core/rl/method_hooks.hpp"
 
 namespace otec {
+
+// `packnet`: PackNet (Mallya & Lazebnik 2018): per task a share of the free actor weights, pruned by
+// magnitude, retrained, then frozen; each task evaluated with its own mask.
+struct PackNetConfig {
+  double retrain_fraction = 0.1;  // share of each task's env steps (whole rollouts) that retrain the kept weights
+};
+
+inline void describe(ConfigVisitor& v, PackNetConfig& c) {
+  v.field({"retrain_fraction", &c.retrain_fraction,
+           "share of each task's env steps, at its end, that retrain the kept weights after pruning (whole rollouts; "
+           "Continual World's 0.1), in [0, 1)"});
+}
 
 class PackNet final : public MethodHooks {
  public:

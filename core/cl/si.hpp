@@ -5,10 +5,23 @@
 // Ω_i += relu(ω_i / ((θ_i,end − θ_i,start)² + ξ)), ω ← 0; the penalty is λ·Σ Ω_i (θ_i − θ*_i)².
 #include <Eigen/Dense>
 
-#include "core/cl/method_configs.hpp"
 #include "core/cl/quadratic_penalty.hpp"
+#include "core/common/config_schema.hpp"
 
 namespace otec {
+
+// `si`: Synaptic Intelligence, Ω += relu(ω / ((θ_end − θ_start)² + ξ)) with ω the path integral −Σ g·Δθ.
+struct SiConfig {
+  double lambda = 100.0;           // strength λ
+  double damping = 0.1;            // ξ
+  bool regularize_critic = false;  // also anchor the critic
+};
+
+inline void describe(ConfigVisitor& v, SiConfig& c) {
+  v.field({"lambda", &c.lambda, "strength λ of ppo_si when experiment.lambda is empty"});
+  v.field({"damping", &c.damping, "ξ in Ω += relu(ω / ((θ_end − θ_start)² + ξ)), positive"});
+  v.field({"regularize_critic", &c.regularize_critic, "also anchor the critic"});
+}
 
 class Si final : public QuadraticPenalty {
  public:

@@ -27,16 +27,7 @@ void describe(ConfigVisitor& v, Config& c) {
   v.section("network", "actor and critic MLPs", [&c](ConfigVisitor& s) { describe(s, c.network); });
   v.section("ppo", "PPO hyperparameters", [&c](ConfigVisitor& s) { describe(s, c.ppo); });
   v.section("sac", "SAC hyperparameters (the sac learner's methods)", [&c](ConfigVisitor& s) { describe(s, c.sac); });
-  v.section("ewc", "Elastic Weight Consolidation", [&c](ConfigVisitor& s) { describe(s, c.ewc); });
-  v.section("online_ewc", "online EWC (ppo_online_ewc)", [&c](ConfigVisitor& s) { describe(s, c.online_ewc); });
-  v.section("l2", "L2 toward the latest task's parameters (ppo_l2)", [&c](ConfigVisitor& s) { describe(s, c.l2); });
-  v.section("l2_init", "L2 toward the initial parameters (ppo_l2_init)",
-            [&c](ConfigVisitor& s) { describe(s, c.l2_init); });
-  v.section("mas", "Memory Aware Synapses (ppo_mas)", [&c](ConfigVisitor& s) { describe(s, c.mas); });
-  v.section("si", "Synaptic Intelligence (ppo_si)", [&c](ConfigVisitor& s) { describe(s, c.si); });
-  v.section("bc", "behaviour-cloning replay (ppo_bc)", [&c](ConfigVisitor& s) { describe(s, c.bc); });
-  v.section("agem", "A-GEM gradient projection (ppo_agem)", [&c](ConfigVisitor& s) { describe(s, c.agem); });
-  v.section("packnet", "PackNet's masks (ppo_packnet)", [&c](ConfigVisitor& s) { describe(s, c.packnet); });
+  c.method_settings.describe(v);
   v.section("cl", "when regularizers consolidate and how strongly (docs/experiments.md)",
             [&c](ConfigVisitor& s) { describe(s, c.cl); });
   v.section("controllers", "classical supervisory controllers (design_point, extremum_seeking, model_based)",

@@ -7,12 +7,11 @@
 #include <vector>
 
 #include "core/cl/consolidation_config.hpp"
-#include "core/cl/ewc_config.hpp"
-#include "core/cl/method_configs.hpp"
 #include "core/common/yaml_config.hpp"
 #include "core/control/controller_config.hpp"
 #include "core/env/env_config.hpp"
 #include "core/experiment/experiment_config.hpp"
+#include "core/experiment/method_settings.hpp"
 #include "core/life/life_config.hpp"
 #include "core/rl/ppo_config.hpp"
 #include "core/rl/sac_config.hpp"
@@ -27,15 +26,9 @@ struct Config {
   NetworkConfig network;
   PpoConfig ppo;
   SacConfig sac;  // the SAC learner's (methods sac, ...)
-  EwcConfig ewc;
-  OnlineEwcConfig online_ewc;
-  L2Config l2;
-  L2InitConfig l2_init;
-  MasConfig mas;
-  SiConfig si;
-  BcConfig bc;
-  AgemConfig agem;
-  PackNetConfig packnet;
+  // The continual-learning methods' sections (ewc, l2, …), each of its method's own settings
+  // type, as the method table lists them.
+  MethodSettings method_settings = default_method_settings();
   ConsolidationConfig cl;
   ControllerConfig controllers;
   LifeConfig life;  // the plant's life hour by hour (docs/plant_life.md)
@@ -52,6 +45,16 @@ struct Config {
 std::string protocol_method_problem(const ExperimentConfig& experiment);
 
 void describe(ConfigVisitor& v, Config& c);
+
+// A method's settings: `key` is its table entry's section, `Settings` the struct its header defines.
+template <typename Settings>
+const Settings& settings(const Config& c, const std::string& key) {
+  return c.method_settings.get<Settings>(key);
+}
+template <typename Settings>
+Settings& settings(Config& c, const std::string& key) {
+  return c.method_settings.get<Settings>(key);
+}
 
 // Reads `file`, applies `--set` overrides in order, validates. Throws InputError.
 Config load_config(const std::filesystem::path& file, const std::vector<std::string>& overrides = {});

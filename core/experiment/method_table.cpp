@@ -54,76 +54,89 @@ std::vector<MethodInfo> penalty_methods() {
       {.name = "ppo_ewc",
        .display = "PPO+EWC",
        .section = "ewc",
+       .settings = method_section<EwcConfig>("Elastic Weight Consolidation"),
        .meaning = "λ·Σ F(θ − θ*)², F the diagonal Fisher (paper Eq. 11-12)",
-       .strength = [](const Config& c) { return c.ewc.lambda; },
+       .strength = [](const Config& c) { return settings<EwcConfig>(c, "ewc").lambda; },
        .hooks = [](const RunSpec& s, const Config& c) -> std::unique_ptr<MethodHooks> {
-         return std::make_unique<Ewc>(s.lambda, c.ewc, importance_sample(s, c));
+         return std::make_unique<Ewc>(s.lambda, settings<EwcConfig>(c, "ewc"), importance_sample(s, c));
        },
        .validate =
            [](const Config& c, const ConfigCheck& check) {
-             require_strength(check, "ewc.lambda", c.ewc.lambda);
-             require_fraction(check, "ewc.online_decay", c.ewc.online_decay);
+             require_strength(check, "ewc.lambda", settings<EwcConfig>(c, "ewc").lambda);
+             require_fraction(check, "ewc.online_decay", settings<EwcConfig>(c, "ewc").online_decay);
            }},
       {.name = "ppo_online_ewc",
        .display = "PPO+online EWC",
        .section = "online_ewc",
+       .settings = method_section<OnlineEwcConfig>("online EWC (ppo_online_ewc)"),
        .meaning = "EWC with one running Fisher F ← γF + F_k",
-       .strength = [](const Config& c) { return c.online_ewc.lambda; },
+       .strength = [](const Config& c) { return settings<OnlineEwcConfig>(c, "online_ewc").lambda; },
        .hooks = [](const RunSpec& s, const Config& c) -> std::unique_ptr<MethodHooks> {
          EwcConfig online;
          online.fisher = "online";
-         online.online_decay = c.online_ewc.decay;
-         online.regularize_critic = c.online_ewc.regularize_critic;
-         online.estimate = c.online_ewc.estimate;
+         online.online_decay = settings<OnlineEwcConfig>(c, "online_ewc").decay;
+         online.regularize_critic = settings<OnlineEwcConfig>(c, "online_ewc").regularize_critic;
+         online.estimate = settings<OnlineEwcConfig>(c, "online_ewc").estimate;
          return std::make_unique<Ewc>(s.lambda, online, importance_sample(s, c));
        },
        .validate =
            [](const Config& c, const ConfigCheck& check) {
-             require_strength(check, "online_ewc.lambda", c.online_ewc.lambda);
-             require_fraction(check, "online_ewc.decay", c.online_ewc.decay);
+             require_strength(check, "online_ewc.lambda", settings<OnlineEwcConfig>(c, "online_ewc").lambda);
+             require_fraction(check, "online_ewc.decay", settings<OnlineEwcConfig>(c, "online_ewc").decay);
            }},
       {.name = "ppo_l2",
        .display = "PPO+L2",
        .section = "l2",
+       .settings = method_section<L2Config>("L2 toward the latest task's parameters (ppo_l2)"),
        .meaning = "λ·Σ(θ − θ*)² toward the parameters after the latest task",
-       .strength = [](const Config& c) { return c.l2.lambda; },
+       .strength = [](const Config& c) { return settings<L2Config>(c, "l2").lambda; },
        .hooks = [](const RunSpec& s, const Config& c) -> std::unique_ptr<MethodHooks> {
-         return std::make_unique<L2>(s.lambda, c.l2);
-       },
-       .validate = [](const Config& c,
-                      const ConfigCheck& check) { require_strength(check, "l2.lambda", c.l2.lambda); }},
-      {.name = "ppo_l2_init",
-       .display = "PPO+L2-init",
-       .section = "l2_init",
-       .meaning = "λ·Σ(θ − θ₀)² toward the initial parameters, from the first task",
-       .strength = [](const Config& c) { return c.l2_init.lambda; },
-       .hooks = [](const RunSpec& s, const Config& c) -> std::unique_ptr<MethodHooks> {
-         return std::make_unique<L2Init>(s.lambda, c.l2_init);
-       },
-       .validate = [](const Config& c,
-                      const ConfigCheck& check) { require_strength(check, "l2_init.lambda", c.l2_init.lambda); }},
-      {.name = "ppo_mas",
-       .display = "PPO+MAS",
-       .section = "mas",
-       .meaning = "λ·Σ Ω(θ − θ*)², Ω = mean |∂(‖μ‖² + ‖log σ‖²)/∂θ|, summed over tasks",
-       .strength = [](const Config& c) { return c.mas.lambda; },
-       .hooks = [](const RunSpec& s, const Config& c) -> std::unique_ptr<MethodHooks> {
-         return std::make_unique<Mas>(s.lambda, c.mas, importance_sample(s, c));
-       },
-       .validate = [](const Config& c,
-                      const ConfigCheck& check) { require_strength(check, "mas.lambda", c.mas.lambda); }},
-      {.name = "ppo_si",
-       .display = "PPO+SI",
-       .section = "si",
-       .meaning = "λ·Σ Ω(θ − θ*)², Ω from the path integral −Σ g·Δθ of each task",
-       .strength = [](const Config& c) { return c.si.lambda; },
-       .hooks = [](const RunSpec& s, const Config& c) -> std::unique_ptr<MethodHooks> {
-         return std::make_unique<Si>(s.lambda, c.si);
+         return std::make_unique<L2>(s.lambda, settings<L2Config>(c, "l2"));
        },
        .validate =
            [](const Config& c, const ConfigCheck& check) {
-             require_strength(check, "si.lambda", c.si.lambda);
-             check.require(c.si.damping > 0, "si.damping", "must be positive, got " + format_double(c.si.damping));
+             require_strength(check, "l2.lambda", settings<L2Config>(c, "l2").lambda);
+           }},
+      {.name = "ppo_l2_init",
+       .display = "PPO+L2-init",
+       .section = "l2_init",
+       .settings = method_section<L2InitConfig>("L2 toward the initial parameters (ppo_l2_init)"),
+       .meaning = "λ·Σ(θ − θ₀)² toward the initial parameters, from the first task",
+       .strength = [](const Config& c) { return settings<L2InitConfig>(c, "l2_init").lambda; },
+       .hooks = [](const RunSpec& s, const Config& c) -> std::unique_ptr<MethodHooks> {
+         return std::make_unique<L2Init>(s.lambda, settings<L2InitConfig>(c, "l2_init"));
+       },
+       .validate =
+           [](const Config& c, const ConfigCheck& check) {
+             require_strength(check, "l2_init.lambda", settings<L2InitConfig>(c, "l2_init").lambda);
+           }},
+      {.name = "ppo_mas",
+       .display = "PPO+MAS",
+       .section = "mas",
+       .settings = method_section<MasConfig>("Memory Aware Synapses (ppo_mas)"),
+       .meaning = "λ·Σ Ω(θ − θ*)², Ω = mean |∂(‖μ‖² + ‖log σ‖²)/∂θ|, summed over tasks",
+       .strength = [](const Config& c) { return settings<MasConfig>(c, "mas").lambda; },
+       .hooks = [](const RunSpec& s, const Config& c) -> std::unique_ptr<MethodHooks> {
+         return std::make_unique<Mas>(s.lambda, settings<MasConfig>(c, "mas"), importance_sample(s, c));
+       },
+       .validate =
+           [](const Config& c, const ConfigCheck& check) {
+             require_strength(check, "mas.lambda", settings<MasConfig>(c, "mas").lambda);
+           }},
+      {.name = "ppo_si",
+       .display = "PPO+SI",
+       .section = "si",
+       .settings = method_section<SiConfig>("Synaptic Intelligence (ppo_si)"),
+       .meaning = "λ·Σ Ω(θ − θ*)², Ω from the path integral −Σ g·Δθ of each task",
+       .strength = [](const Config& c) { return settings<SiConfig>(c, "si").lambda; },
+       .hooks = [](const RunSpec& s, const Config& c) -> std::unique_ptr<MethodHooks> {
+         return std::make_unique<Si>(s.lambda, settings<SiConfig>(c, "si"));
+       },
+       .validate =
+           [](const Config& c, const ConfigCheck& check) {
+             require_strength(check, "si.lambda", settings<SiConfig>(c, "si").lambda);
+             check.require(settings<SiConfig>(c, "si").damping > 0, "si.damping",
+                           "must be positive, got " + format_double(settings<SiConfig>(c, "si").damping));
            }},
   };
   for (MethodInfo& m : methods) m.consolidates = true;
@@ -136,42 +149,51 @@ std::vector<MethodInfo> other_methods() {
       {.name = "ppo_bc",
        .display = "PPO+BC",
        .section = "bc",
+       .settings = method_section<BcConfig>("behaviour-cloning replay (ppo_bc)"),
        .meaning = "λ·mean ‖μ(s) − μ*(s)‖² + ‖log σ − log σ*‖² on a memory minibatch of past states",
-       .strength = [](const Config& c) { return c.bc.lambda; },
+       .strength = [](const Config& c) { return settings<BcConfig>(c, "bc").lambda; },
        .hooks = [](const RunSpec& s, const Config& c) -> std::unique_ptr<MethodHooks> {
-         return std::make_unique<BehaviourCloning>(s.lambda, c.bc, static_cast<std::uint64_t>(s.seed), c.ppo.batch_size,
+         return std::make_unique<BehaviourCloning>(s.lambda, settings<BcConfig>(c, "bc"),
+                                                   static_cast<std::uint64_t>(s.seed), c.ppo.batch_size,
                                                    task_sampling(c));
        },
        .validate =
            [](const Config& c, const ConfigCheck& check) {
-             require_strength(check, "bc.lambda", c.bc.lambda);
-             check.require(c.bc.memory_per_task >= 1, "bc.memory_per_task", "must be at least 1");
+             require_strength(check, "bc.lambda", settings<BcConfig>(c, "bc").lambda);
+             check.require(settings<BcConfig>(c, "bc").memory_per_task >= 1, "bc.memory_per_task",
+                           "must be at least 1");
            },
        .consolidates = true},
       {.name = "ppo_agem",
        .display = "PPO+A-GEM",
        .section = "agem",
+       .settings = method_section<AgemConfig>("A-GEM gradient projection (ppo_agem)"),
        .meaning = "PPO gradient projected not to raise the actor's loss on past transitions",
        .hooks = [](const RunSpec& s, const Config& c) -> std::unique_ptr<MethodHooks> {
-         return std::make_unique<Agem>(c.agem, c.ppo, static_cast<std::uint64_t>(s.seed), task_sampling(c));
+         return std::make_unique<Agem>(settings<AgemConfig>(c, "agem"), c.ppo, static_cast<std::uint64_t>(s.seed),
+                                       task_sampling(c));
        },
        .validate =
            [](const Config& c, const ConfigCheck& check) {
-             check.require(c.agem.memory_per_task >= 1, "agem.memory_per_task", "must be at least 1");
+             check.require(settings<AgemConfig>(c, "agem").memory_per_task >= 1, "agem.memory_per_task",
+                           "must be at least 1");
            },
        .consolidates = true},
       {.name = "ppo_packnet",
        .display = "PPO+PackNet",
        .section = "packnet",
+       .settings = method_section<PackNetConfig>("PackNet's masks (ppo_packnet)"),
        .meaning = "actor weights shared out by magnitude pruning, frozen per task; each task evaluated with its mask "
                   "(task-aware)",
        .hooks = [](const RunSpec& /*s*/, const Config& c) -> std::unique_ptr<MethodHooks> {
-         return std::make_unique<PackNet>(c.packnet, protocol_of(c).steps_per_task);
+         return std::make_unique<PackNet>(settings<PackNetConfig>(c, "packnet"), protocol_of(c).steps_per_task);
        },
        .validate =
            [](const Config& c, const ConfigCheck& check) {
-             require_fraction(check, "packnet.retrain_fraction", c.packnet.retrain_fraction);
-             check.require(c.packnet.retrain_fraction < 1, "packnet.retrain_fraction", "must be below 1");
+             require_fraction(check, "packnet.retrain_fraction",
+                              settings<PackNetConfig>(c, "packnet").retrain_fraction);
+             check.require(settings<PackNetConfig>(c, "packnet").retrain_fraction < 1, "packnet.retrain_fraction",
+                           "must be below 1");
              const auto& m = c.experiment.methods;
              for (const char* packnet : {"ppo_packnet", "sac_packnet"}) {
                check.require(c.cl.at_boundaries() || std::find(m.begin(), m.end(), packnet) == m.end(),
@@ -207,7 +229,8 @@ std::vector<MethodInfo> sac_methods() {
     if (m.name == "ppo_bc") {
       // Each SAC minibatch is joined by a memory minibatch of its size.
       on_sac.hooks = [](const RunSpec& s, const Config& c) -> std::unique_ptr<MethodHooks> {
-        return std::make_unique<BehaviourCloning>(s.lambda, c.bc, static_cast<std::uint64_t>(s.seed), c.sac.batch_size,
+        return std::make_unique<BehaviourCloning>(s.lambda, settings<BcConfig>(c, "bc"),
+                                                  static_cast<std::uint64_t>(s.seed), c.sac.batch_size,
                                                   task_sampling(c));
       };
     }
@@ -215,7 +238,8 @@ std::vector<MethodInfo> sac_methods() {
       // The reference gradient is SAC's own loss on remembered transitions.
       on_sac.meaning = "SAC gradient (actor and critics) projected not to raise SAC's loss on past transitions";
       on_sac.hooks = [](const RunSpec& s, const Config& c) -> std::unique_ptr<MethodHooks> {
-        return std::make_unique<SacAgem>(c.agem, c.sac.batch_size, static_cast<std::uint64_t>(s.seed));
+        return std::make_unique<SacAgem>(settings<AgemConfig>(c, "agem"), c.sac.batch_size,
+                                         static_cast<std::uint64_t>(s.seed));
       };
     }
     methods.push_back(std::move(on_sac));

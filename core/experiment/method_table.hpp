@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/experiment/method_settings.hpp"
 #include "core/experiment/task_strategy.hpp"
 
 namespace otec {
@@ -36,6 +37,10 @@ struct MethodInfo {
   std::string name{};     // as in the CSVs: ppo, ppo_ewc, ...
   std::string display{};  // in tables: PPO, PPO+EWC, ...
   std::string section{};  // the config section of its strength and parameters ("" for none)
+  // That section's settings type and title, on the first entry of a method's own section (its
+  // other entries, as sac_ewc beside ppo_ewc, share it); empty for the sections Config holds
+  // itself (sac, controllers).
+  SectionSpec settings{};
   std::string meaning{};  // one line, for --help and docs/methods.md
   MethodKind kind = MethodKind::learner;
   // The base algorithm its agent runs (a learner's or a reference's).
