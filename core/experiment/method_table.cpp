@@ -47,10 +47,9 @@ void validate_controllers(const Config& c, const ConfigCheck& check) {
                 "must lie in (0, 1], got " + format_double(c.controllers.rls_forgetting));
 }
 
-// The methods that add a quadratic penalty λ·Σ Ω(θ − θ̄)² to PPO's loss, each anchored anew at
-// every consolidation cl.consolidate calls for.
-std::vector<MethodInfo> penalty_methods() {
-  std::vector<MethodInfo> methods = {
+// EWC and online EWC: the penalty weighted by the policy's Fisher.
+std::vector<MethodInfo> fisher_methods() {
+  return {
       {.name = "ppo_ewc",
        .display = "PPO+EWC",
        .section = "ewc",
@@ -84,6 +83,12 @@ std::vector<MethodInfo> penalty_methods() {
              require_strength(check, "online_ewc.lambda", settings<OnlineEwcConfig>(c, "online_ewc").lambda);
              require_fraction(check, "online_ewc.decay", settings<OnlineEwcConfig>(c, "online_ewc").decay);
            }},
+  };
+}
+
+// L2, L2-init, MAS and SI: the penalty weighted by an importance of their own.
+std::vector<MethodInfo> quadratic_methods() {
+  return {
       {.name = "ppo_l2",
        .display = "PPO+L2",
        .section = "l2",
@@ -139,6 +144,13 @@ std::vector<MethodInfo> penalty_methods() {
                            "must be positive, got " + format_double(settings<SiConfig>(c, "si").damping));
            }},
   };
+}
+
+// The methods that add a quadratic penalty λ·Σ Ω(θ − θ̄)² to PPO's loss, each anchored anew at
+// every consolidation cl.consolidate calls for.
+std::vector<MethodInfo> penalty_methods() {
+  std::vector<MethodInfo> methods = fisher_methods();
+  for (MethodInfo& m : quadratic_methods()) methods.push_back(std::move(m));
   for (MethodInfo& m : methods) m.consolidates = true;
   return methods;
 }
