@@ -228,18 +228,21 @@ TEST_CASE("with a huge λ every penalty method holds its important parameters at
   auto drift = [&](const std::string& method, double lambda) {
     std::vector<Eigen::VectorXf> after;
     Eigen::VectorXf initial;
+    // The importance the second task trains under: what the first task's end consolidated.
+    Eigen::VectorXf weight = Eigen::VectorXf::Ones(policy);
     RunObserver observer;
-    observer.task_done = [&after](const TaskSnapshot& s) { after.push_back(s.agent.parameters()); };
+    observer.task_done = [&](const TaskSnapshot& s) {
+      after.push_back(s.agent.parameters());
+      const auto* quadratic = dynamic_cast<const QuadraticPenalty*>(s.hooks);
+      if (after.size() == 1 && quadratic != nullptr) weight = quadratic->importance().head(policy);
+    };
     const RunSpec spec{method, lambda, 11};
     const auto hooks = make_method_hooks(spec, config);
     const PpoAgent fresh(4, kActionSize, config.network, config.ppo, 11);
     initial = fresh.parameters();
     run_protocol(config, data, spec, {0, 3}, hooks.get(), observer);
-    const auto* quadratic = dynamic_cast<const QuadraticPenalty*>(hooks.get());
     const bool to_init = method == "ppo_l2_init";
     const Eigen::VectorXf moved = to_init ? Eigen::VectorXf(after[0] - initial) : Eigen::VectorXf(after[1] - after[0]);
-    Eigen::VectorXf weight = Eigen::VectorXf::Ones(policy);
-    if (quadratic != nullptr) weight = quadratic->importance().head(policy);
     float worst = 0.0F;
     for (Eigen::Index i = 0; i < policy; ++i) {
       if (weight[i] >= 0.01F * weight.maxCoeff()) worst = std::max(worst, std::abs(moved[i]));
