@@ -145,4 +145,12 @@ void check_rows_against_committed(const std::vector<std::string>& ours, const st
   for (std::size_t r = 0; r < ours.size(); ++r) CHECK(first_fields(ours[r], 3) == first_fields(committed[r], 3));
 }
 
+std::vector<std::string> run_rows(const std::vector<std::string>& lines, const std::string& run) {
+  std::vector<std::string> rows;
+  for (const auto& row : lines) {
+    if (row.rfind(run, 0) == 0 || row.rfind("method,", 0) == 0) rows.push_back(row);
+  }
+  return rows;
+}
+
 }  // namespace otec::test

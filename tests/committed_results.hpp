@@ -31,6 +31,9 @@ SummaryComparison compare_summaries(const std::string& ours, const std::string& 
 void check_against_committed(const std::filesystem::path& ours, const std::filesystem::path& committed,
                              const std::vector<std::string>& files, const std::string& hint);
 
+// The header line and the rows of `lines` that belong to `run` ("ppo,0,42,": method, λ, seed).
+std::vector<std::string> run_rows(const std::vector<std::string>& lines, const std::string& run);
+
 // Rows (lines) of one run against the committed ones: equal in the reference build; the same
 // count and first fields otherwise (one seed has no spread to test against).
 void check_rows_against_committed(const std::vector<std::string>& ours, const std::vector<std::string>& committed,

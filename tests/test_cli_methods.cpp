@@ -345,10 +345,7 @@ TEST_CASE("one SAC run of configs/sac_comparison.yaml reproduces its rows of the
   const fs::path committed = std::string(OTEC_SOURCE_DIR) + "/results/sac_comparison";
   REQUIRE(run_cli("-q train " + config + " --methods sac_ewc --seeds 42 --out " + dir.file("sac")).status == 0);
   for (const char* file : {"rewards.csv", "learning_curves.csv"}) {
-    std::vector<std::string> theirs;
-    for (const auto& row : lines(slurp(committed / file))) {
-      if (row.rfind("sac_ewc,30,42,", 0) == 0 || row.rfind("method,", 0) == 0) theirs.push_back(row);
-    }
+    const std::vector<std::string> theirs = otec::test::run_rows(lines(slurp(committed / file)), "sac_ewc,30,42,");
     otec::test::check_rows_against_committed(
         lines(slurp(dir.path() / "sac" / file)), theirs,
         (committed / file).string() + " (regenerate with scripts/compare_learners.sh if a change is intended)");

@@ -154,10 +154,7 @@ TEST_CASE("one run of configs/open_cycle.yaml reproduces its rows of the committ
   const fs::path committed = std::string(OTEC_SOURCE_DIR) + "/results/open_cycle";
   REQUIRE(run_cli("-q train " + config + " --methods ppo --seeds 42 --out " + dir.file("oc")).status == 0);
   for (const char* file : {"rewards.csv", "plant.csv", "learning_curves.csv", "train_stats.csv"}) {
-    std::vector<std::string> theirs;
-    for (const auto& row : lines(slurp(committed / file))) {
-      if (row.rfind("ppo,0,42,", 0) == 0 || row.rfind("method,", 0) == 0) theirs.push_back(row);
-    }
+    const std::vector<std::string> theirs = otec::test::run_rows(lines(slurp(committed / file)), "ppo,0,42,");
     otec::test::check_rows_against_committed(
         lines(slurp(dir.path() / "oc" / file)), theirs,
         (committed / file).string() + " (regenerate with scripts/reproduce_open_cycle.sh if a change is intended)");

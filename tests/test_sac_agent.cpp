@@ -257,7 +257,7 @@ TEST_CASE("A-GEM on SAC: its reference is SAC's loss gradient on remembered tran
   TransitionBatch batch(4, kActionSize, 3);
   agent.replay().sample(rng, batch);
   Eigen::VectorXf via_agent = Eigen::VectorXf::Zero(agent.parameters().size());
-  agent.gradient(agent.parameters(), batch, via_agent);
+  agent.gradient(agent.parameters().data(), batch, via_agent);
   Eigen::MatrixXf noise(kActionSize, 3), next_noise(kActionSize, 3);
   for (Eigen::Index i = 0; i < noise.size(); ++i) noise.data()[i] = static_cast<float>(noise_before.normal());
   for (Eigen::Index i = 0; i < next_noise.size(); ++i) next_noise.data()[i] = static_cast<float>(noise_before.normal());

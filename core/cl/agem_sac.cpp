@@ -37,8 +37,7 @@ void SacAgem::add_gradient(const Eigen::Ref<const Eigen::VectorXf>& parameters, 
   transitions_.rewards = minibatch_.row(obs + act).transpose();
   transitions_.next_observations = minibatch_.middleRows(obs + act + 1, obs);
   transitions_.terminals = minibatch_.row(2 * obs + act + 1).transpose();
-  parameters_ = parameters;
-  loss_->gradient(parameters_, transitions_, reference_);
+  loss_->gradient(parameters.data(), transitions_, reference_);
   agem_project(gradient, reference_);
 }
 

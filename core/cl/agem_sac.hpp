@@ -37,7 +37,7 @@ class SacAgem final : public MethodHooks {
   TransitionLoss* loss_ = nullptr;
   Eigen::MatrixXf minibatch_;
   TransitionBatch transitions_{1, 1, 0};  // the minibatch as the loss takes it
-  Eigen::VectorXf reference_, parameters_;
+  Eigen::VectorXf reference_;
 };
 
 }  // namespace otec

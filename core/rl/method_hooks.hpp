@@ -26,7 +26,7 @@ namespace otec {
 // stream. What A-GEM's reference gradient is on SAC, as Continual World's AGEM_SAC.
 class TransitionLoss {
  public:
-  virtual void gradient(const Eigen::VectorXf& parameters, const TransitionBatch& batch, Eigen::VectorXf& out) = 0;
+  virtual void gradient(const float* parameters, const TransitionBatch& batch, Eigen::VectorXf& out) = 0;
 
  protected:
   TransitionLoss() = default;

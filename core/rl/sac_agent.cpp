@@ -107,7 +107,7 @@ void SacAgent::gradient_step(MethodHooks* hooks, SacUpdateStats& stats) {
   stats.q_mean += terms.q_mean;
 }
 
-void SacAgent::gradient(const Eigen::VectorXf& parameters, const TransitionBatch& batch, Eigen::VectorXf& out) {
+void SacAgent::gradient(const float* parameters, const TransitionBatch& batch, Eigen::VectorXf& out) {
   const Eigen::Index n = batch.observations.cols();
   if (n > noise_.cols()) throw std::invalid_argument("SAC: a remembered batch larger than sac.batch_size");
   for (Eigen::Index i = 0; i < network_.action_size() * n; ++i)
@@ -118,7 +118,7 @@ void SacAgent::gradient(const Eigen::VectorXf& parameters, const TransitionBatch
   const SacMinibatch<float> minibatch{batch.observations,      batch.actions,   batch.rewards,
                                       batch.next_observations, batch.terminals, noise_.leftCols(n),
                                       next_noise_.leftCols(n)};
-  reference_loss_.evaluate(parameters.data(), target_.data(), log_alpha_[0], minibatch,
+  reference_loss_.evaluate(parameters, target_.data(), log_alpha_[0], minibatch,
                            {config_.gamma, config_.target_entropy * network_.action_size()}, out.data());
 }
 

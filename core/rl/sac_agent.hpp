@@ -55,7 +55,7 @@ class SacAgent final : public Learner, public TransitionLoss {
   const ReplayBuffer* replay_buffer() const override { return &replay_; }
   TransitionLoss* transition_loss() override { return this; }
   // L_Q + L_π's gradient on `batch` (at most sac.batch_size transitions), noise from the policy-noise stream.
-  void gradient(const Eigen::VectorXf& parameters, const TransitionBatch& batch, Eigen::VectorXf& out) override;
+  void gradient(const float* parameters, const TransitionBatch& batch, Eigen::VectorXf& out) override;
   Adam& actor_optimizer() { return actor_adam_; }
   Adam& critic_optimizer() { return critic_adam_; }
   Adam& alpha_optimizer() { return alpha_adam_; }
